@@ -1,0 +1,5 @@
+"""``python -m yumi_pin``: the ``yumi-pin`` command line."""
+
+from yumi_pin.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,77 @@
+"""The seed's example poses (Tables 2 and 3, category C, Fig. 4), shipped as package data.
+
+The joint values are those printed in the seed, in degrees to 0.01 deg, so a listed singular pose
+is only close to an exactly singular one. ``q`` gives them in radians.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
+
+import numpy as np
+
+from yumi_pin.geometry import NQ
+
+__all__ = ["PaperExample", "paper_example", "paper_examples"]
+
+_RESOURCE = "paper_examples.csv"
+
+
+@dataclass(frozen=True)
+class PaperExample:
+    """One example pose of the seed.
+
+    ``case`` is the seed's label (``"A1a"`` .. ``"B4c"``, ``"C"``, or ``"Fig4"``), ``category``
+    ``"A"``, ``"B"``, ``"C"`` or ``"none"``, ``rank`` the rank of J the seed states, ``q_deg`` the
+    printed joint values (degrees, seed order) and ``condition`` the seed's second condition.
+    """
+
+    case: str
+    category: str
+    rank: int
+    q_deg: tuple[float, ...]
+    condition: str
+
+    @property
+    def q(self) -> np.ndarray:
+        """Joint values in radians."""
+        return np.radians(self.q_deg)
+
+    @property
+    def singular(self) -> bool:
+        """Whether the seed lists this pose as a kinematic singularity (rank < 6)."""
+        return self.rank < 6
+
+
+@lru_cache(maxsize=1)
+def paper_examples() -> tuple[PaperExample, ...]:
+    """All example poses, in the order of the seed's tables."""
+    text = resources.files("yumi_pin").joinpath("data", _RESOURCE).read_text(encoding="utf-8")
+    rows = []
+    for line, row in enumerate(csv.DictReader(text.splitlines()), start=2):
+        try:
+            q_deg = tuple(float(row[f"q{i}_deg"]) for i in range(1, NQ + 1))
+            rows.append(
+                PaperExample(
+                    case=row["case"],
+                    category=row["category"],
+                    rank=int(row["rank"]),
+                    q_deg=q_deg,
+                    condition=row["second_condition"],
+                )
+            )
+        except (KeyError, TypeError, ValueError) as exc:
+            raise ValueError(f"{_RESOURCE}, line {line}: malformed row ({exc})") from None
+    return tuple(rows)
+
+
+def paper_example(case: str) -> PaperExample:
+    """The example of ``case`` (e.g. ``"A2a"``, ``"C"``, ``"Fig4"``); case-insensitive."""
+    for example in paper_examples():
+        if example.case.lower() == case.lower():
+            return example
+    known = ", ".join(e.case for e in paper_examples())
+    raise ValueError(f"no example pose for case {case!r}; the seed's cases are: {known}")

@@ -1,0 +1,122 @@
+"""The yumi-pin command line, in process and as the installed console script."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from yumi_pin import fk, paper_examples, urdf_string
+from yumi_pin.cli import main
+
+
+def run(capsys, *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_fk_json_in_degrees(capsys):
+    q_deg = [104, -31, 1, -18, -55, 117, 69]
+    code, out, _ = run(capsys, "fk", *map(str, q_deg), "--json")
+    assert code == 0
+    report = json.loads(out)
+    pose = fk(np.radians(q_deg))
+    np.testing.assert_allclose(report["position_mm"], pose[:3, 3] * 1000)
+    np.testing.assert_allclose(report["position_mm"], [32.02, 91.43, 763.94], atol=0.005)
+    np.testing.assert_allclose(report["rpy_deg"], [157.59, 43.43, 170.70], atol=0.005)
+    np.testing.assert_allclose(report["matrix"], pose)
+    w, x, y, z = report["quaternion_wxyz"]
+    assert w >= 0 and np.isclose(w * w + x * x + y * y + z * z, 1)
+    assert report["within_limits"] is True
+    assert report["q_deg"] == q_deg
+
+
+def test_fk_rad_and_text(capsys):
+    code, out, _ = run(capsys, "fk", "--rad", *(["0"] * 7))
+    assert code == 0
+    assert "341.5000  0.0000  598.0000" in out
+    assert "0.0000  90.0000  0.0000" in out
+    code, out, _ = run(capsys, "fk", *(["200"] * 7))
+    assert "within joint limits: no" in out
+    code, out, _ = run(capsys, "fk", "-1e-3", "-.5", "-40", "0", "0", "0", "-2E+1", "--json")
+    assert code == 0
+    assert json.loads(out)["q_deg"] == [-0.001, -0.5, -40, 0, 0, 0, -20]
+    code, _, err = run(capsys, "fk", "0", "0", "0", "-inf", "0", "0", "0")
+    assert code == 2 and "q4=-inf" in err
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["fk", "1", "2", "3"], "a pose is 7 joint values q1..q7 in degrees, got 3"),
+        (["fk", "1", "2", "3", "x", "5", "6", "7"], "q4: 'x' is not a number"),
+        (["fk", "1", "2", "3", "nan", "5", "6", "inf"], "finite numbers, got q4=nan, q7=inf"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_2(capsys, argv, message):
+    code, out, err = run(capsys, *argv)
+    assert code == 2
+    assert out == ""
+    assert message in err
+    assert "Traceback" not in err and err.count("\n") == 1
+
+
+def test_urdf_stdout_and_file(capsys, tmp_path):
+    code, out, _ = run(capsys, "urdf")
+    assert code == 0 and out == urdf_string()
+    target = tmp_path / "out" / "arm.urdf"
+    code, _, err = run(capsys, "urdf", "-o", str(target))
+    assert code == 0 and target.read_text() == urdf_string()
+    assert str(target) in err
+
+
+def test_urdf_unwritable_path(capsys, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    code, _, err = run(capsys, "urdf", "-o", str(blocker / "arm.urdf"))
+    assert code == 2 and "cannot write" in err
+
+
+def test_tables(capsys):
+    code, out, _ = run(capsys, "tables")
+    assert code == 0
+    for ex in paper_examples():
+        assert ex.case in out and ex.condition in out
+    code, out, _ = run(capsys, "tables", "--json")
+    rows = json.loads(out)
+    assert [r["case"] for r in rows] == [ex.case for ex in paper_examples()]
+    assert all(r["sv_ratio"] < 1e-3 for r in rows if r["case"] != "Fig4")
+
+
+def test_joints(capsys):
+    code, out, _ = run(capsys, "joints", "--json")
+    assert code == 0
+    rows = json.loads(out)
+    assert [r["abb_axis"] for r in rows] == [1, 2, 7, 3, 4, 5, 6]
+    assert rows[3]["lower_deg"] == pytest.approx(-123.5)
+
+
+def test_no_command_prints_help(capsys):
+    code, out, _ = run(capsys)
+    assert code == 2 and "usage: yumi-pin" in out
+
+
+def test_module_and_console_script():
+    done = subprocess.run(
+        [sys.executable, "-m", "yumi_pin", "fk", "0", "0", "0", "0", "0", "0", "0", "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert json.loads(done.stdout)["position_mm"] == pytest.approx([341.5, 0, 598])
+    beside = Path(sys.executable).with_name("yumi-pin")  # the venv's bin, even when not activated
+    script = str(beside) if beside.exists() else shutil.which("yumi-pin")
+    assert script is not None, "the yumi-pin console script is not installed"
+    done = subprocess.run([script, "fk", "1", "2"], capture_output=True, text=True)
+    assert done.returncode == 2 and "got 2" in done.stderr and "Traceback" not in done.stderr
