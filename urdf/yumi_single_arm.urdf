@@ -12,21 +12,21 @@
   </material>
   <link name="base_link">
     <inertial>
-      <origin xyz="0 0 0.153" rpy="0 0 0" />
-      <mass value="0.4386536707" />
-      <inertia ixx="0.00344134771" ixy="0" ixz="0" iyy="0.00344134771" iyz="0" izz="3.706623518e-05" />
+      <origin xyz="0 0 0.1405" rpy="0 0 0" />
+      <mass value="3.813642154" />
+      <inertia ixx="0.02661954004" ixy="0" ixz="0" iyy="0.02661954004" iyz="0" izz="0.003050913723" />
     </inertial>
     <visual name="base_link_visual_0">
-      <origin xyz="0 0 0.153" rpy="0 0 0" />
+      <origin xyz="0 0 0.14049999999999999" rpy="0 0 0" />
       <geometry>
-        <cylinder radius="0.013" length="0.306" />
+        <cylinder radius="0.04" length="0.281" />
       </geometry>
       <material name="yumi_grey" />
     </visual>
     <collision name="base_link_collision_0">
-      <origin xyz="0 0 0.153" rpy="0 0 0" />
+      <origin xyz="0 0 0.14049999999999999" rpy="0 0 0" />
       <geometry>
-        <cylinder radius="0.013" length="0.306" />
+        <cylinder radius="0.04" length="0.281" />
       </geometry>
     </collision>
   </link>

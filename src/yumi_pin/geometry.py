@@ -24,6 +24,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 __all__ = [
     "ABB_AXIS_TO_SEED",
@@ -207,7 +208,7 @@ def dh_tail(row: DHRow) -> np.ndarray:
     return np.array([[1.0, 0.0, 0.0, row.a], [0.0, ca, -sa, 0.0], [0.0, sa, ca, 0.0], [0.0, 0.0, 0.0, 1.0]])
 
 
-def dh_frames(q: np.ndarray) -> np.ndarray:
+def dh_frames(q: ArrayLike) -> np.ndarray:
     """The DH frames F0..F7 in the base frame, as an (8, 4, 4) array (seed Eq. 2).
 
     A plain product of Eq. (3) matrices, independent of Pinocchio: the reference the model is

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
+from numpy.typing import ArrayLike
 
 from yumi_pin.geometry import DH_TABLE, LOWER_LIMITS, NQ, UPPER_LIMITS, dh_tail
 from yumi_pin.urdf import BASE_LINK, LINK_NAMES, TOOL_LINK
@@ -108,7 +109,7 @@ def _shared() -> tuple[pin.Model, pin.Data, dict[str, int]]:
     return model, model.createData(), ids
 
 
-def as_joint_vector(q) -> np.ndarray:
+def as_joint_vector(q: ArrayLike) -> np.ndarray:
     """``q`` as a float array of the 7 joint values; ``ValueError`` saying what is wrong otherwise."""
     try:
         arr = np.asarray(q, dtype=float)
@@ -124,7 +125,7 @@ def as_joint_vector(q) -> np.ndarray:
     return arr
 
 
-def within_limits(q, tol: float = 0.0) -> bool:
+def within_limits(q: ArrayLike, tol: float = 0.0) -> bool:
     """True when every joint value lies within its limit, widened by ``tol`` radians."""
     arr = as_joint_vector(q)
     return bool(np.all(arr >= LOWER_LIMITS - tol) and np.all(arr <= UPPER_LIMITS + tol))
@@ -139,30 +140,30 @@ def _frame_id(name: str) -> int:
     return ids[key]
 
 
-def _placements(q) -> pin.Data:
+def _placements(q: ArrayLike) -> pin.Data:
     model, data, _ = _shared()
     pin.framesForwardKinematics(model, data, as_joint_vector(q))
     return data
 
 
-def frame_placement(q, frame: str) -> np.ndarray:
+def frame_placement(q: ArrayLike, frame: str) -> np.ndarray:
     """Pose (4x4) of ``frame`` in the base frame: a DH frame ``F0``..``F7``, a link, ``wcp``."""
     fid = _frame_id(frame)
     return _placements(q).oMf[fid].homogeneous
 
 
-def fk(q) -> np.ndarray:
+def fk(q: ArrayLike) -> np.ndarray:
     """Pose (4x4) of ``tool0`` (F7, ABB's flange frame) in the base frame F0, metres."""
     return frame_placement(q, "F7")
 
 
-def frames(q) -> np.ndarray:
+def frames(q: ArrayLike) -> np.ndarray:
     """The seed's DH frames F0..F7 in the base frame, an (8, 4, 4) array."""
     data = _placements(q)
     return np.array([data.oMf[_frame_id(name)].homogeneous for name in DH_FRAME_NAMES])
 
 
-def joint_placements(q) -> np.ndarray:
+def joint_placements(q: ArrayLike) -> np.ndarray:
     """Poses of the seven joint frames (the frames of ``link_1``..``link_7``), a (7, 4, 4) array.
 
     Joint frame i has its z axis on joint axis i and its origin at the foot of the common normal
@@ -172,7 +173,9 @@ def joint_placements(q) -> np.ndarray:
     return np.array([data.oMf[_frame_id(name)].homogeneous for name in LINK_NAMES])
 
 
-def jacobian(q, frame: str = "base", point: str | None = None, angular_first: bool = False) -> np.ndarray:
+def jacobian(
+    q: ArrayLike, frame: str = "base", point: str | None = None, angular_first: bool = False
+) -> np.ndarray:
     """The 6x7 Jacobian of the end effector (the body carrying ``tool0``).
 
     Column i is the twist produced by a unit rate of joint i. It is expressed in the axes of

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from yumi_pin.geometry import CHARACTERISTIC_LENGTH, DIMENSIONS
 from yumi_pin.model import as_joint_vector, frame_placement, jacobian, joint_placements
@@ -43,7 +44,7 @@ class Line:
         return np.concatenate([self.direction, self.moment])
 
 
-def joint_axes(q, frame: str = "base") -> tuple[Line, ...]:
+def joint_axes(q: ArrayLike, frame: str = "base") -> tuple[Line, ...]:
     """The seven joint axis lines L1..L7 at ``q`` (radians), expressed in ``frame``.
 
     Directions are the positive joint rotation axes; the point of L_i is the origin of joint frame
@@ -56,7 +57,7 @@ def joint_axes(q, frame: str = "base") -> tuple[Line, ...]:
     return tuple(Line(direction=m[:3, 2].copy(), point=m[:3, 3].copy()) for m in local)
 
 
-def seed_screws(q) -> np.ndarray:
+def seed_screws(q: ArrayLike) -> np.ndarray:
     """The seed's closed-form joint screws, Eqs. (7)-(13): the 6x7 array ``4J`` of its Eq. (5).
 
     Rows are ``[angular; linear]`` (the seed's order). ``S_i``/``C_i`` are the sine and cosine
@@ -100,7 +101,7 @@ def seed_screws(q) -> np.ndarray:
     return np.array(columns).T
 
 
-def singular_values(q, length: float = CHARACTERISTIC_LENGTH) -> np.ndarray:
+def singular_values(q: ArrayLike, length: float = CHARACTERISTIC_LENGTH) -> np.ndarray:
     """Singular values (descending) of the Jacobian with screws about the base origin.
 
     The linear rows are divided by ``length`` (default: the forearm length f) so that all rows
@@ -112,7 +113,7 @@ def singular_values(q, length: float = CHARACTERISTIC_LENGTH) -> np.ndarray:
     return np.linalg.svd(j, compute_uv=False)
 
 
-def singular_value_ratio(q, length: float = CHARACTERISTIC_LENGTH) -> float:
+def singular_value_ratio(q: ArrayLike, length: float = CHARACTERISTIC_LENGTH) -> float:
     """Smallest over largest singular value of :func:`singular_values`: 0 at a singularity."""
     s = singular_values(q, length)
     return float(s[-1] / s[0])

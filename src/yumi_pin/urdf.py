@@ -49,11 +49,13 @@ LINK_NAMES: tuple[str, ...] = tuple(f"link_{j.number}" for j in JOINTS)
 _HOUSING_RADIUS = 0.016
 _HOUSING_LENGTH = 0.05
 _OFFSET_RADIUS = 0.009
-_ARM_RADIUS = 0.013  # bars longer than _LONG_BAR (upper arm, forearm, pedestal)
+_ARM_RADIUS = 0.013  # bars longer than _LONG_BAR (upper arm, forearm)
+_PEDESTAL_RADIUS = 0.04
 _LONG_BAR = 0.1
 _FLANGE_RADIUS = 0.02
 _FLANGE_THICKNESS = 0.008
 _DENSITY = 2700.0  # kg/m^3, aluminium
+_Z = (0.0, 0.0, 1.0)
 
 _MATERIALS = {
     "yumi_grey": (0.82, 0.83, 0.85, 1.0),
@@ -98,8 +100,10 @@ def _tuple(v: np.ndarray) -> tuple[float, float, float]:
 
 def _link_shapes() -> dict[str, list[_Cylinder]]:
     """Primitive shapes of every moving or base link, in that link's frame."""
-    z = np.array([0.0, 0.0, 1.0])
-    shapes: dict[str, list[_Cylinder]] = {BASE_LINK: [_bar(np.zeros(3), DH_TABLE[0].d * z)]}
+    # the body of the robot: a column from the base frame up to the shoulder housing on axis 1
+    column = DH_TABLE[0].d - _HOUSING_LENGTH / 2
+    pedestal = _Cylinder(_PEDESTAL_RADIUS, column, (0.0, 0.0, column / 2), _Z, "yumi_grey")
+    shapes: dict[str, list[_Cylinder]] = {BASE_LINK: [pedestal]}
     for i, row in enumerate(DH_TABLE):
         name = LINK_NAMES[i]
         if i == len(DH_TABLE) - 1:
@@ -108,12 +112,12 @@ def _link_shapes() -> dict[str, list[_Cylinder]]:
                 _FLANGE_RADIUS,
                 _FLANGE_THICKNESS,
                 (0.0, 0.0, -_FLANGE_THICKNESS / 2),
-                (0.0, 0.0, 1.0),
+                _Z,
                 "flange_yellow",
             )
             shapes[name] = [plate]
             continue
-        parts = [_Cylinder(_HOUSING_RADIUS, _HOUSING_LENGTH, (0.0, 0.0, 0.0), (0.0, 0.0, 1.0), "joint_dark")]
+        parts = [_Cylinder(_HOUSING_RADIUS, _HOUSING_LENGTH, (0.0, 0.0, 0.0), _Z, "joint_dark")]
         corner = np.array([row.a, 0.0, 0.0])
         if row.a != 0.0:
             parts.append(_bar(np.zeros(3), corner))
