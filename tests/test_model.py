@@ -154,3 +154,13 @@ def test_matrix_to_rpy_round_trip(rng):
     r, p, y = matrix_to_rpy(locked)
     assert r == 0.0 and p == pytest.approx(np.pi / 2)
     np.testing.assert_allclose(pin.rpy.rpyToMatrix(r, p, y), locked, atol=1e-12)
+
+
+def test_results_do_not_alias_the_shared_model_data():
+    zero = fk(np.zeros(7))
+    j_zero = jacobian(np.zeros(7))
+    j_zero[:3] /= 2.0  # callers may scale rows in place
+    fk(np.ones(7))
+    jacobian(np.ones(7))
+    np.testing.assert_allclose(zero[:3, 3] * 1000, [341.5, 0, 598], atol=1e-9)
+    np.testing.assert_allclose(jacobian(np.zeros(7))[:3], 2.0 * j_zero[:3])
