@@ -140,16 +140,17 @@ def _frame_id(name: str) -> int:
     return ids[key]
 
 
-def _placements(q: ArrayLike) -> pin.Data:
+def _poses(q: ArrayLike, names) -> np.ndarray:
+    """Poses (n, 4, 4) of the named frames in the base frame, from one forward-kinematics pass."""
     model, data, _ = _shared()
+    ids = [_frame_id(name) for name in names]
     pin.framesForwardKinematics(model, data, as_joint_vector(q))
-    return data
+    return np.array([data.oMf[i].homogeneous for i in ids])
 
 
 def frame_placement(q: ArrayLike, frame: str) -> np.ndarray:
     """Pose (4x4) of ``frame`` in the base frame: a DH frame ``F0``..``F7``, a link, ``wcp``."""
-    fid = _frame_id(frame)
-    return _placements(q).oMf[fid].homogeneous
+    return _poses(q, [frame])[0]
 
 
 def fk(q: ArrayLike) -> np.ndarray:
@@ -159,8 +160,7 @@ def fk(q: ArrayLike) -> np.ndarray:
 
 def frames(q: ArrayLike) -> np.ndarray:
     """The seed's DH frames F0..F7 in the base frame, an (8, 4, 4) array."""
-    data = _placements(q)
-    return np.array([data.oMf[_frame_id(name)].homogeneous for name in DH_FRAME_NAMES])
+    return _poses(q, DH_FRAME_NAMES)
 
 
 def joint_placements(q: ArrayLike) -> np.ndarray:
@@ -169,8 +169,7 @@ def joint_placements(q: ArrayLike) -> np.ndarray:
     Joint frame i has its z axis on joint axis i and its origin at the foot of the common normal
     of axes i and i+1 (for joint 7: at the flange). In DH terms it is ``F_{i-1} Tz(d_i) Rz(theta_i)``.
     """
-    data = _placements(q)
-    return np.array([data.oMf[_frame_id(name)].homogeneous for name in LINK_NAMES])
+    return _poses(q, LINK_NAMES)
 
 
 def jacobian(

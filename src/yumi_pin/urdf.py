@@ -176,16 +176,8 @@ def _add_link(robot: ET.Element, name: str, shapes: list[_Cylinder]) -> None:
     inertial = ET.SubElement(link, "inertial")
     _origin(inertial, com, digits=10)
     ET.SubElement(inertial, "mass", value=_fmt(mass, 10))
-    ET.SubElement(
-        inertial,
-        "inertia",
-        ixx=_fmt(inertia[0, 0], 10),
-        ixy=_fmt(inertia[0, 1], 10),
-        ixz=_fmt(inertia[0, 2], 10),
-        iyy=_fmt(inertia[1, 1], 10),
-        iyz=_fmt(inertia[1, 2], 10),
-        izz=_fmt(inertia[2, 2], 10),
-    )
+    entries = {"ixx": (0, 0), "ixy": (0, 1), "ixz": (0, 2), "iyy": (1, 1), "iyz": (1, 2), "izz": (2, 2)}
+    ET.SubElement(inertial, "inertia", {key: _fmt(inertia[ij], 10) for key, ij in entries.items()})
     for tag in ("visual", "collision"):
         for k, s in enumerate(shapes):
             el = ET.SubElement(link, tag, name=f"{name}_{tag}_{k}")
@@ -196,11 +188,12 @@ def _add_link(robot: ET.Element, name: str, shapes: list[_Cylinder]) -> None:
                 ET.SubElement(el, "material", name=s.material)
 
 
-def _fixed(robot: ET.Element, name: str, parent: str, child: str, pose: np.ndarray) -> None:
-    joint = ET.SubElement(robot, "joint", name=name, type="fixed")
+def _joint(robot: ET.Element, name: str, kind: str, parent: str, child: str, pose: np.ndarray) -> ET.Element:
+    joint = ET.SubElement(robot, "joint", name=name, type=kind)
     _placement(joint, pose)
     ET.SubElement(joint, "parent", link=parent)
     ET.SubElement(joint, "child", link=child)
+    return joint
 
 
 def urdf_string() -> str:
@@ -222,10 +215,7 @@ def urdf_string() -> str:
     parents = (BASE_LINK, *LINK_NAMES[:-1])
     for i, (joint, parent, child) in enumerate(zip(JOINTS, parents, LINK_NAMES, strict=True)):
         _add_link(robot, child, shapes[child])
-        el = ET.SubElement(robot, "joint", name=joint.name, type="revolute")
-        _placement(el, _joint_origin(i))
-        ET.SubElement(el, "parent", link=parent)
-        ET.SubElement(el, "child", link=child)
+        el = _joint(robot, joint.name, "revolute", parent, child, _joint_origin(i))
         ET.SubElement(el, "axis", xyz="0 0 1")
         ET.SubElement(
             el,
@@ -237,9 +227,9 @@ def urdf_string() -> str:
         )
 
     _add_link(robot, WCP_LINK, [])
-    _fixed(robot, "wcp_fixed", LINK_NAMES[5], WCP_LINK, dh_tail(DH_TABLE[5]))
+    _joint(robot, "wcp_fixed", "fixed", LINK_NAMES[5], WCP_LINK, dh_tail(DH_TABLE[5]))
     _add_link(robot, TOOL_LINK, [])
-    _fixed(robot, "tool0_fixed", LINK_NAMES[6], TOOL_LINK, dh_tail(DH_TABLE[6]))
+    _joint(robot, "tool0_fixed", "fixed", LINK_NAMES[6], TOOL_LINK, dh_tail(DH_TABLE[6]))
 
     ET.indent(robot, space="  ")
     return '<?xml version="1.0"?>\n' + ET.tostring(robot, encoding="unicode") + "\n"
