@@ -1,4 +1,4 @@
-"""Shared fixtures: random poses, the seed's examples and the RobotStudio figures."""
+"""Shared fixtures: random poses, the RobotStudio figures and the facts file's IK solutions."""
 
 from __future__ import annotations
 
@@ -38,3 +38,11 @@ def robotstudio() -> list[dict[str, float]]:
     with open(DATA / "robotstudio_figures.csv", encoding="utf-8") as fh:
         lines = [line for line in fh if not line.startswith("#")]
     return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(lines)]
+
+
+@pytest.fixture(scope="session")
+def ik_solutions() -> list[tuple[np.ndarray, bool]]:
+    """yumi-facts.md section 6: ten IK solutions of one pose and arm angle: (q in rad, within limits)."""
+    with open(DATA / "ik_solutions.csv", encoding="utf-8") as fh:
+        rows = list(csv.DictReader(line for line in fh if not line.startswith("#")))
+    return [(np.radians([float(r[f"q{i}"]) for i in range(1, 8)]), r["within_limits"] == "1") for r in rows]

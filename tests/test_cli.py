@@ -11,7 +11,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from yumi_pin import fk, paper_examples, urdf_string
+from yumi_pin import (
+    algorithmic_singularities,
+    arm_angle,
+    config_label,
+    fk,
+    kinematic_limitation,
+    paper_examples,
+    urdf_string,
+)
 from yumi_pin.cli import main
 
 
@@ -57,6 +65,13 @@ def test_fk_rad_and_text(capsys):
         (["fk", "1", "2", "3"], "a pose is 7 joint values q1..q7 in degrees, got 3"),
         (["fk", "1", "2", "3", "x", "5", "6", "7"], "q4: 'x' is not a number"),
         (["fk", "1", "2", "3", "nan", "5", "6", "inf"], "finite numbers, got q4=nan, q7=inf"),
+        (["arm-angle", "1", "2"], "a pose is 7 joint values q1..q7 in degrees, got 2"),
+        (["arm-angle", *["0"] * 7, "--reference", "x"], "--reference 'x': use z, y, axis1 or a non-zero"),
+        (["arm-angle", *["0"] * 7, "--reference", "0,0,0"], "non-zero direction X,Y,Z"),
+        (["arm-angle", *["0"] * 7, "--reference", "1,2"], "--reference '1,2'"),
+        (["fk", *["0"] * 7, "--reference", "1,0,nan"], "--reference '1,0,nan'"),
+        (["arm-angle", *["0"] * 7, "--convention", "kuka"], "invalid choice: 'kuka'"),
+        (["fk", *["0"] * 7, "--bogus"], "unrecognized arguments: --bogus"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_2(capsys, argv, message):
@@ -120,3 +135,71 @@ def test_module_and_console_script():
     assert script is not None, "the yumi-pin console script is not installed"
     done = subprocess.run([script, "fk", "1", "2"], capture_output=True, text=True)
     assert done.returncode == 2 and "got 2" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_fk_json_has_arm_angle_and_configuration(capsys):
+    q_deg = [104, -31, 1, -18, -55, 117, 69]
+    q = np.radians(q_deg)
+    _, out, _ = run(capsys, "fk", *map(str, q_deg), "--json")
+    report = json.loads(out)
+    assert report["arm_angle_reference"] == "z"
+    assert report["arm_angle_deg"]["abb"] == pytest.approx(19.58, abs=0.005)  # RobotStudio
+    assert report["arm_angle_deg"]["seed"] == pytest.approx(-19.92, abs=0.005)
+    assert report["config_label"] == list(config_label(q))
+    _, out, _ = run(capsys, "fk", *map(str, q_deg), "--json", "--reference", "y")
+    assert json.loads(out)["arm_angle_deg"]["abb"] == pytest.approx(-165.56, abs=0.005)
+    _, out, _ = run(capsys, "fk", *map(str, q_deg))
+    assert "abb (RobotStudio): 19.5774" in out and "seed (Eq. 14):     -19.9248" in out
+    assert f"sign det J_-3): {config_label(q)}" in out
+
+
+def test_arm_angle_command_matches_the_api(capsys):
+    q_deg = [0, -31.12, 61.30, -65.33, -132.67, -20.55, 0]
+    q = np.radians(q_deg)
+    code, out, _ = run(capsys, "arm-angle", *map(str, q_deg), "--json")
+    assert code == 0
+    report = json.loads(out)
+    assert report["arm_angle_deg"]["abb"] == pytest.approx(np.degrees(arm_angle(q, "abb")), abs=1e-12)
+    assert report["arm_angle_deg"]["seed"] == pytest.approx(np.degrees(arm_angle(q, "seed")), abs=1e-12)
+    found = algorithmic_singularities(q)
+    assert report["algorithmic_singularities"]["names"] == ["augmentation"] == list(found)
+    measures = report["algorithmic_singularities"]["measures"]
+    assert measures["shoulder_abs_q2_deg"] == pytest.approx(31.12)
+    assert measures["augmentation_rad_per_rad"] == pytest.approx(found.measures["augmentation"])
+    assert report["config_label"] == list(config_label(q))
+    lim = kinematic_limitation(q)
+    assert report["kinematic_limitation"]["distance_deg"] == pytest.approx(np.degrees(lim.distance))
+    code, out, _ = run(capsys, "arm-angle", *map(str, q_deg))
+    assert code == 0
+    assert "algorithmic singularities (abb, tol 0.001): augmentation" in out
+    assert f"abb (RobotStudio): {np.degrees(arm_angle(q)):.4f}" in out
+
+
+def test_arm_angle_command_options(capsys):
+    q_deg = ["104", "-31", "1", "-18", "-55", "117", "69"]
+    _, out, _ = run(capsys, "arm-angle", *q_deg, "--convention", "seed", "--json")
+    report = json.loads(out)
+    assert list(report["arm_angle_deg"]) == ["seed"]
+    assert report["algorithmic_singularities"]["convention"] == "seed"
+    _, out, _ = run(capsys, "arm-angle", *q_deg, "--reference", "0,1,0", "--json")
+    report = json.loads(out)
+    assert report["reference"] == [0.0, 1.0, 0.0]
+    assert report["arm_angle_deg"]["abb"] == pytest.approx(-165.56, abs=0.005)
+    q_rad = [str(v) for v in np.radians([float(v) for v in q_deg])]
+    _, out, _ = run(capsys, "arm-angle", "--rad", *q_rad, "--json")
+    assert json.loads(out)["arm_angle_deg"]["abb"] == pytest.approx(19.58, abs=0.005)
+
+
+def test_arm_angle_command_at_a_representation_singularity(capsys):
+    # q = 0 except q2, q4, q6 chosen so the WCP is straight above the shoulder (see test_arm_angles)
+    code, out, _ = run(capsys, "arm-angle", "0", "-20", "0", "-52.251669397876", "0", "30", "0", "--json")
+    assert code == 0
+    report = json.loads(out)
+    assert report["arm_angle_deg"] == {"abb": None, "seed": None}
+    assert "representation singularity" in report["undefined"]["abb"]
+    assert "representation" in report["algorithmic_singularities"]["names"]
+    assert report["algorithmic_singularities"]["measures"]["augmentation_rad_per_rad"] is None
+    _, out, _ = run(capsys, "arm-angle", "0", "-20", "0", "-52.251669397876", "0", "30", "0")
+    assert "representation singularity: the line from the shoulder to the WCP" in out
+    _, out, _ = run(capsys, "fk", "0", "-20", "0", "-52.251669397876", "0", "30", "0", "--json")
+    assert json.loads(out)["arm_angle_deg"]["abb"] is None

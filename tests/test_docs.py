@@ -1,9 +1,22 @@
-"""The README's quick start and CI stay in step."""
+"""The docs stay in step with the code: the README's quick start and CI, the arm-angle page."""
 
 from __future__ import annotations
 
+import importlib.util
 import re
 from pathlib import Path
+from xml.etree import ElementTree
+
+import numpy as np
+
+from yumi_pin import (
+    arm_angle_geometry,
+    augmented_jacobian,
+    jacobian,
+    kinematic_limitation,
+    paper_example,
+    singular_value_ratio,
+)
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -25,3 +38,46 @@ def test_quick_start_is_two_commands():
 def test_ci_runs_the_readme_test_command():
     ci = (REPO / ".ci" / "run").read_text(encoding="utf-8").splitlines()
     assert _quick_start()[1] in ci
+
+
+def _arm_angle_page():
+    spec = importlib.util.spec_from_file_location("arm_angle_page", REPO / "docs" / "arm_angle_page.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_arm_angle_page_matches_the_code():
+    # the tables and the figure are regenerated from the code and must equal the committed files
+    assert _arm_angle_page().stale() == []
+
+
+def test_arm_angle_figure_is_well_formed_svg():
+    root = ElementTree.parse(REPO / "docs" / "arm-angle.svg").getroot()
+    assert root.tag.endswith("svg")
+    texts = "".join(el.text or "" for el in root.iter() if el.tag.endswith("text"))
+    assert "psi (RobotStudio) = +19.58 deg" in texts and "phi (seed, Eq. 14) = -19.92 deg" in texts
+
+
+def test_arm_angle_page_prose_numbers_come_from_the_code():
+    text = (REPO / "docs" / "arm-angle.md").read_text(encoding="utf-8")
+    pose6 = np.radians([104, -31, 1, -18, -55, 117, 69])
+    g = arm_angle_geometry(pose6)
+    assert f"by {np.degrees(np.arcsin(abs(g.e_sw @ g.h4))):.1f} deg at pose 6" in text
+    assert f"`h4 . e0 = {g.h4[2]:.3f}`" in text
+    fig4 = paper_example("Fig4").q
+    distance = np.degrees(kinematic_limitation(fig4).distance)
+    assert f"Fig. 4 pose, which ABB reports as a kinematic limitation, is {distance:.2f} deg" in text
+    assert f"(singular-value ratio {singular_value_ratio(fig4):.1e})".replace("e-03", "e-3") in text
+    aug = np.radians([0, -31.12, 61.30, -65.33, -132.67, -20.55, 0])
+    s_j = np.linalg.svd(jacobian(aug), compute_uv=False)[-1]
+    s_a = np.linalg.svd(augmented_jacobian(aug), compute_uv=False)[-1]
+    assert (
+        f"This model gives\n  {s_j:.2e} and {s_a:.1e}".replace("e-03", "e-3").replace("e-06", "e-6") in text
+    )
+    assert (
+        f"with the linear rows divided by f, is {singular_value_ratio(aug):.1e}".replace("e-03", "e-3")
+        in text
+    )
+    tilts = [arm_angle_geometry(np.radians([v] * 7)) for v in (0, 20, 30, -40, -80)]
+    assert max(np.degrees(np.arcsin(abs(t.e_sw @ t.h4))) for t in tilts) <= 0.3

@@ -11,6 +11,28 @@ try:
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0+unknown"
 
+from yumi_pin.algorithmic import (
+    ALGORITHMIC_NAMES,
+    ALGORITHMIC_TOL,
+    AlgorithmicSingularities,
+    algorithmic_singularities,
+)
+from yumi_pin.arm_angles import (
+    ArmAngleError,
+    RepresentationSingularityError,
+    arm_angle,
+    arm_angle_geometry,
+    arm_angle_jacobian,
+    augmented_jacobian,
+    representation_measure,
+)
+from yumi_pin.configuration import (
+    ConfigLabel,
+    KinematicLimitation,
+    config_label,
+    jacobian_minor,
+    kinematic_limitation,
+)
 from yumi_pin.examples import PaperExample, paper_example, paper_examples
 from yumi_pin.geometry import (
     ABB_AXIS_TO_SEED,
@@ -39,12 +61,28 @@ from yumi_pin.model import (
     matrix_to_rpy,
     within_limits,
 )
-from yumi_pin.screws import Line, joint_axes, seed_screws, singular_value_ratio, singular_values
+from yumi_pin.redundancy import (
+    AlgorithmicSingularityError,
+    arm_angle_rate,
+    move_arm_angle,
+    null_space,
+    self_motion,
+)
+from yumi_pin.screws import (
+    Line,
+    dimensionless_jacobian,
+    joint_axes,
+    seed_screws,
+    singular_value_ratio,
+    singular_values,
+)
 from yumi_pin.tables import TableRow, tables
 from yumi_pin.urdf import urdf_string, write_urdf
 
 __all__ = [
     "ABB_AXIS_TO_SEED",
+    "ALGORITHMIC_NAMES",
+    "ALGORITHMIC_TOL",
     "DH_TABLE",
     "DIMENSIONS",
     "JOINTS",
@@ -56,24 +94,44 @@ __all__ = [
     "UPPER_LIMITS",
     "URDF_PATH",
     "VELOCITY_LIMITS",
+    "AlgorithmicSingularities",
+    "AlgorithmicSingularityError",
+    "ArmAngleError",
+    "ConfigLabel",
+    "KinematicLimitation",
     "Line",
     "PaperExample",
+    "RepresentationSingularityError",
     "TableRow",
     "__version__",
+    "algorithmic_singularities",
+    "arm_angle",
+    "arm_angle_geometry",
+    "arm_angle_jacobian",
+    "arm_angle_rate",
     "as_joint_vector",
+    "augmented_jacobian",
+    "config_label",
     "dh_frames",
+    "dimensionless_jacobian",
     "fk",
     "frame_placement",
     "frames",
     "jacobian",
+    "jacobian_minor",
     "joint_axes",
     "joint_placements",
+    "kinematic_limitation",
     "load_model",
     "load_models",
     "matrix_to_rpy",
+    "move_arm_angle",
+    "null_space",
     "paper_example",
     "paper_examples",
+    "representation_measure",
     "seed_screws",
+    "self_motion",
     "singular_value_ratio",
     "singular_values",
     "tables",

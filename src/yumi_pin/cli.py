@@ -18,6 +18,9 @@ import numpy as np
 import pinocchio as pin
 
 from yumi_pin import __version__
+from yumi_pin.algorithmic import algorithmic_singularities
+from yumi_pin.arm_angles import CONVENTIONS, REFERENCES, RepresentationSingularityError, arm_angle
+from yumi_pin.configuration import config_label, kinematic_limitation
 from yumi_pin.geometry import JOINTS, NQ
 from yumi_pin.model import as_joint_vector, fk, matrix_to_rpy, within_limits
 from yumi_pin.tables import tables
@@ -28,6 +31,13 @@ __all__ = ["build_parser", "main"]
 
 class UsageError(Exception):
     """A mistake in what the user typed: reported in one line, exit code 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but its own errors (unknown option, bad choice) are one line too, like ours."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def _parse_pose(values: Sequence[str], radians: bool) -> np.ndarray:
@@ -47,7 +57,38 @@ def _parse_pose(values: Sequence[str], radians: bool) -> np.ndarray:
         raise UsageError(str(exc)) from None
 
 
-def _pose_report(q: np.ndarray) -> dict:
+def _parse_reference(text: str) -> str | np.ndarray:
+    if text in REFERENCES:
+        return text
+    parts = text.split(",")
+    try:
+        v = np.array([float(p) for p in parts])
+    except ValueError:
+        v = None
+    if v is None or v.shape != (3,) or not np.all(np.isfinite(v)) or not np.any(v):
+        raise UsageError(
+            f"--reference {text!r}: use z, y, axis1 or a non-zero direction X,Y,Z in the base frame"
+        )
+    return v
+
+
+def _reference_label(reference: str | np.ndarray) -> str | list[float]:
+    return reference if isinstance(reference, str) else [float(v) for v in reference]
+
+
+def _arm_angles(q: np.ndarray, reference: str | np.ndarray, conventions: Sequence[str]) -> dict:
+    """``{convention: {"deg": value or None, "undefined": reason or None}}``."""
+    out = {}
+    for convention in conventions:
+        try:
+            out[convention] = {"deg": math.degrees(arm_angle(q, convention, reference)), "undefined": None}
+        except RepresentationSingularityError as exc:
+            reason = f"undefined (representation singularity: {exc.reason})"
+            out[convention] = {"deg": None, "undefined": reason}
+    return out
+
+
+def _pose_report(q: np.ndarray, reference: str | np.ndarray = "z") -> dict:
     pose = fk(q)
     quat = pin.Quaternion(pose[:3, :3]).coeffs()  # x, y, z, w
     wxyz = np.array([quat[3], quat[0], quat[1], quat[2]])
@@ -60,11 +101,24 @@ def _pose_report(q: np.ndarray) -> dict:
         "quaternion_wxyz": wxyz.tolist(),
         "matrix": pose.tolist(),
         "within_limits": within_limits(q),
+        "arm_angle_reference": _reference_label(reference),
+        "arm_angle_deg": {c: a["deg"] for c, a in _arm_angles(q, reference, CONVENTIONS).items()},
+        "config_label": list(config_label(q)),
     }
 
 
+def _fixed(value: float, digits: int = 4) -> str:
+    """``value`` to ``digits`` decimals, without a minus sign on a value that rounds to zero."""
+    return f"{round(value, digits) + 0.0:.{digits}f}"
+
+
+def _angle_text(value: float | None) -> str:
+    return "undefined (representation singularity)" if value is None else _fixed(value)
+
+
 def _cmd_fk(args: argparse.Namespace) -> int:
-    report = _pose_report(_parse_pose(args.q, args.rad))
+    q = _parse_pose(args.q, args.rad)
+    report = _pose_report(q, _parse_reference(args.reference))
     if args.json:
         print(json.dumps(report))
         return 0
@@ -75,6 +129,64 @@ def _cmd_fk(args: argparse.Namespace) -> int:
     print(f"  R P Y (deg):       {fmt(f'{v:.4f}' for v in report['rpy_deg'])}   (R = Rz(Y) Ry(P) Rx(R))")
     print(f"  quaternion w x y z: {fmt(f'{v:.8f}' for v in report['quaternion_wxyz'])}")
     print(f"within joint limits: {'yes' if report['within_limits'] else 'no'}")
+    angles = report["arm_angle_deg"]
+    print(f"arm angle (deg), reference {args.reference}:")
+    print(f"  abb (RobotStudio): {_angle_text(angles['abb'])}")
+    print(f"  seed (Eq. 14):     {_angle_text(angles['seed'])}")
+    print(f"configuration (sign q2, sign q6, sign det J_-3): {config_label(q)}")
+    return 0
+
+
+def _cmd_arm_angle(args: argparse.Namespace) -> int:
+    q = _parse_pose(args.q, args.rad)
+    reference = _parse_reference(args.reference)
+    conventions = CONVENTIONS if args.convention == "both" else (args.convention,)
+    angles = _arm_angles(q, reference, conventions)
+    # The singularity check follows the angle asked for; with both, the one RobotStudio uses.
+    check_convention = "seed" if args.convention == "seed" else "abb"
+    found = algorithmic_singularities(q, check_convention, reference)
+    m = found.measures
+    measures = {
+        "shoulder_abs_q2_deg": math.degrees(m["shoulder"]),
+        "wrist_abs_q6_deg": math.degrees(m["wrist"]),
+        "augmentation_rad_per_rad": None if math.isnan(m["augmentation"]) else m["augmentation"],
+        "representation_sine": m["representation"],
+    }
+    limitation = kinematic_limitation(q)
+    label = config_label(q)
+    distance = None if math.isnan(limitation.distance) else math.degrees(limitation.distance)
+    report = {
+        "q_deg": np.degrees(q).tolist(),
+        "reference": _reference_label(reference),
+        "arm_angle_deg": {c: a["deg"] for c, a in angles.items()},
+        "undefined": {c: a["undefined"] for c, a in angles.items() if a["undefined"]},
+        "algorithmic_singularities": {
+            "convention": check_convention,
+            "names": list(found.names),
+            "tol": found.tol,
+            "measures": measures,
+        },
+        "config_label": list(label),
+        "kinematic_limitation": {"det_j_minus_3": limitation.det, "distance_deg": distance},
+    }
+    if args.json:
+        print(json.dumps(report))
+        return 0
+    names = {"abb": "abb (RobotStudio):", "seed": "seed (Eq. 14):"}
+    print(f"q1..q7 (deg):   {'  '.join(f'{v:.4f}' for v in report['q_deg'])}")
+    print(f"arm angle (deg), reference {args.reference}:")
+    for c, a in angles.items():
+        print(f"  {names[c]:<19}{a['undefined'] or _fixed(a['deg'])}")
+    print(f"algorithmic singularities ({check_convention}, tol {found.tol:g}): {', '.join(found) or 'none'}")
+    aug = measures["augmentation_rad_per_rad"]
+    print(
+        f"  |q2| = {measures['shoulder_abs_q2_deg']:.4f} deg, |q6| = {measures['wrist_abs_q6_deg']:.4f} deg, "
+        f"arm-angle rate of the self-motion = {'n/a' if aug is None else f'{aug:.2e}'} rad/rad, "
+        f"representation sine = {measures['representation_sine']:.4f}"
+    )
+    print(f"configuration (sign q2, sign q6, sign det J_-3): {label}")
+    far = "n/a" if distance is None else f"{distance:.3f} deg"
+    print(f"distance to det J_-3 = 0 (ABB's 'kinematic limitation'): {far}")
     return 0
 
 
@@ -140,8 +252,17 @@ def _accept_negative_numbers(parser: argparse.ArgumentParser) -> None:
         parser._negative_number_matcher = _NEGATIVE_NUMBER
 
 
+def _add_reference(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--reference",
+        default="z",
+        metavar="REF",
+        help="arm-angle reference direction: z (default), y, axis1, or X,Y,Z in the base frame",
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="yumi-pin",
         description="Kinematics and singularities of ABB's single-arm YuMi (IRB 14050). "
         "Joint values are in the seed paper's order q1..q7 (ABB axes 1, 2, 7, 3, 4, 5, 6), "
@@ -158,8 +279,26 @@ def build_parser() -> argparse.ArgumentParser:
     _accept_negative_numbers(p)
     p.add_argument("q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad)")
     p.add_argument("--rad", action="store_true", help="joint values are in radians")
+    _add_reference(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_fk)
+
+    p = sub.add_parser(
+        "arm-angle",
+        help="arm angle (both conventions), algorithmic singularities, configuration label",
+    )
+    _accept_negative_numbers(p)
+    p.add_argument("q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad)")
+    p.add_argument("--rad", action="store_true", help="joint values are in radians")
+    p.add_argument(
+        "--convention",
+        choices=[*CONVENTIONS, "both"],
+        default="both",
+        help="abb (RobotStudio), seed (its Eq. 14) or both (default)",
+    )
+    _add_reference(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_cmd_arm_angle)
 
     p = sub.add_parser("urdf", help="write the generated URDF")
     p.add_argument("-o", "--output", metavar="PATH", help="file to write (default: standard output)")
@@ -174,7 +313,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit code (0 ok, 2 for a usage error)."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help, --version, or a mistake argparse caught (already printed)
+        return int(exc.code or 0)
     if args.command is None:
         parser.print_help()
         return 2

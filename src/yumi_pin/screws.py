@@ -19,6 +19,7 @@ from yumi_pin.model import as_joint_vector, frame_placement, jacobian, joint_pla
 
 __all__ = [
     "Line",
+    "dimensionless_jacobian",
     "joint_axes",
     "seed_screws",
     "singular_value_ratio",
@@ -101,16 +102,28 @@ def seed_screws(q: ArrayLike) -> np.ndarray:
     return np.array(columns).T
 
 
-def singular_values(q: ArrayLike, length: float = CHARACTERISTIC_LENGTH) -> np.ndarray:
-    """Singular values (descending) of the Jacobian with screws about the base origin.
+def dimensionless_jacobian(
+    q: ArrayLike, length: float = CHARACTERISTIC_LENGTH, angular_first: bool = False
+) -> np.ndarray:
+    """The Jacobian with screws about the base origin and its linear rows divided by ``length``.
 
-    The linear rows are divided by ``length`` (default: the forearm length f) so that all rows
-    are dimensionless. Their ratios depend on that choice and on the reference point; the rank
-    does not.
+    Default length: the forearm length f. Rows ``[linear; angular]``, or the seed's
+    ``[angular; linear]`` with ``angular_first=True``. All entries are then dimensionless, so
+    singular values and minors can be compared across rows; their values depend on ``length``
+    and on the reference point, their zeros (rank, null space, sign of a minor) do not.
     """
     j = jacobian(q, "base")
     j[:3] /= length
-    return np.linalg.svd(j, compute_uv=False)
+    return np.vstack([j[3:], j[:3]]) if angular_first else j
+
+
+def singular_values(q: ArrayLike, length: float = CHARACTERISTIC_LENGTH) -> np.ndarray:
+    """Singular values (descending) of :func:`dimensionless_jacobian`.
+
+    Their ratios depend on ``length`` (default: the forearm length f) and on the reference point;
+    the rank does not.
+    """
+    return np.linalg.svd(dimensionless_jacobian(q, length), compute_uv=False)
 
 
 def singular_value_ratio(q: ArrayLike, length: float = CHARACTERISTIC_LENGTH) -> float:

@@ -1,0 +1,129 @@
+"""Configuration labels (seed Section 5) and ABB's "kinematic limitation" near det J_-3 = 0.
+
+RobotStudio proposes at most eight inverse-kinematics solutions for a pose and an arm angle, told
+apart by three boundaries: q2 = 0, q6 = 0 and ``det J_-3 = 0``, where ``J_-3`` is the 6x6
+Jacobian without joint 3. The label of a solution is the side of each boundary it is on.
+
+``J_-3`` is taken in the seed's screw form (Eqs. 7-13: rows ``[angular; linear]``). Its sign does
+not depend on the frame or the reference point (a change of either multiplies it by an action
+matrix of determinant 1) nor on positive scaling of the linear rows, but Pinocchio's
+``[linear; angular]`` row order flips it (three row swaps). Joint values in radians.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from yumi_pin.geometry import NQ
+from yumi_pin.model import as_joint_vector
+from yumi_pin.screws import dimensionless_jacobian
+
+__all__ = [
+    "ConfigLabel",
+    "KinematicLimitation",
+    "config_label",
+    "jacobian_minor",
+    "kinematic_limitation",
+]
+
+
+class ConfigLabel(NamedTuple):
+    """``(sign q2, sign q6, sign det J_-3)``, each +1 or -1 (0 exactly on a boundary)."""
+
+    q2: int
+    q6: int
+    det: int
+
+    def __str__(self) -> str:
+        sym = {1: "+", -1: "-", 0: "0"}
+        return f"({sym[self.q2]}, {sym[self.q6]}, {sym[self.det]})"
+
+
+def _screw_columns(q: ArrayLike) -> np.ndarray:
+    return dimensionless_jacobian(q, angular_first=True)
+
+
+def jacobian_minor(q: ArrayLike, joint: int = 3) -> float:
+    """``det J_-joint``: the determinant of the Jacobian without column ``joint`` (1..7).
+
+    J in the seed's screw form ``[angular; linear]`` about the base origin, linear rows divided by
+    the forearm length f (:func:`yumi_pin.screws.dimensionless_jacobian`), so it is dimensionless.
+    """
+    if joint not in range(1, NQ + 1):
+        raise ValueError(f"joint must be 1..{NQ}, got {joint}")
+    return float(np.linalg.det(np.delete(_screw_columns(q), joint - 1, axis=1)))
+
+
+def config_label(q: ArrayLike) -> ConfigLabel:
+    """The configuration label ``(sign q2, sign q6, sign det J_-3)`` of ``q`` (radians)."""
+    q = as_joint_vector(q)
+    return ConfigLabel(int(np.sign(q[1])), int(np.sign(q[5])), int(np.sign(jacobian_minor(q, 3))))
+
+
+_KEEP = np.array([0, 1, 3, 4, 5, 6])  # the columns of J_-3
+
+
+def _minor3_and_gradient(q: np.ndarray) -> tuple[float, np.ndarray]:
+    """det J_-3 and its gradient over q, from the screw derivatives d S_i/d q_k = [S_k, S_i] (k < i)."""
+    s = _screw_columns(q)
+    w, v = s[:3].T, s[3:].T  # (7, 3): directions and moments of the joint screws
+    # Lie bracket of screw k (rows) with screw i (columns), in [angular; linear] form: (7, 7, 6)
+    wk, vk, wi, vi = w[:, None], v[:, None], w[None, :], v[None, :]
+    bracket = np.concatenate([np.cross(wk, wi), np.cross(wk, vi) + np.cross(vk, wi)], axis=2)
+    a = s[:, _KEEP]
+    # Jacobi's formula column by column: d det / d q_k = sum_j det(a with column j replaced by d a_j / d q_k)
+    replaced = np.broadcast_to(a, (7, 6, 6, 6)).copy()
+    for j, i in enumerate(_KEEP):
+        replaced[:, j, :, j] = bracket[:, i, :]
+    moved = _KEEP[None, :] > np.arange(7)[:, None]  # joint k moves axis i only if k < i
+    grad = np.sum(np.linalg.det(replaced) * moved, axis=1)
+    return float(np.linalg.det(a)), grad
+
+
+@dataclass(frozen=True, eq=False)
+class KinematicLimitation:
+    """How close a pose is to ABB's third configuration boundary, ``det J_-3 = 0``.
+
+    ``det``: :func:`jacobian_minor` (joint 3); ``sv_ratio``: smallest over largest singular value
+    of the same 6x6 matrix; ``distance``: joint-space distance (rad, Euclidean over the seven
+    joints) to ``boundary``, the nearest pose with ``det J_-3 = 0`` found by projecting ``q`` onto
+    that surface (a local nearest point: the step from ``q`` is normal to the surface there), or
+    NaN with ``boundary`` None if the projection did not converge.
+    """
+
+    det: float
+    sv_ratio: float
+    distance: float
+    boundary: np.ndarray | None
+
+
+def kinematic_limitation(q: ArrayLike, max_iter: int = 200) -> KinematicLimitation:
+    """The "kinematic limitation" measures of ``q`` (radians); see :class:`KinematicLimitation`.
+
+    The seed's Fig. 4 pose, which RobotStudio reports as a kinematic limitation, is about 1 deg
+    from the boundary while J keeps full rank there.
+    """
+    q = as_joint_vector(q)
+    det, _ = _minor3_and_gradient(q)
+    sv = np.linalg.svd(np.delete(_screw_columns(q), 2, axis=1), compute_uv=False)
+    x, boundary = q.copy(), None
+    for it in range(max_iter):
+        f, g = _minor3_and_gradient(x)
+        gg = float(g @ g)
+        if gg == 0.0:
+            break
+        # The nearest point to q on the surface linearised at x; half steps after the first ten,
+        # because the full step can cycle where the surface curves more than 1/distance.
+        step = q - ((f + g @ (q - x)) / gg) * g - x
+        x = x + (1.0 if it < 10 else 0.5) * step
+        if np.linalg.norm(step) < 1e-13:
+            boundary = x
+            break
+    if boundary is not None and abs(_minor3_and_gradient(boundary)[0]) > 1e-12:
+        boundary = None
+    distance = float(np.linalg.norm(boundary - q)) if boundary is not None else float("nan")
+    return KinematicLimitation(det=det, sv_ratio=float(sv[-1] / sv[0]), distance=distance, boundary=boundary)
