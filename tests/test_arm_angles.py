@@ -15,6 +15,7 @@ from yumi_pin import (
     frame_placement,
     jacobian,
     representation_measure,
+    within_limits,
 )
 from yumi_pin.arm_angles import reference_direction
 
@@ -184,3 +185,35 @@ def test_augmented_jacobian(random_poses):
     np.testing.assert_allclose(a[6], arm_angle_jacobian(q)[0], atol=0)
     np.testing.assert_allclose(augmented_jacobian(q, "seed", "y", "tool0")[:6], jacobian(q, "tool0"), atol=0)
     assert abs(np.linalg.det(a)) > 1e-6
+
+
+def test_h4_along_sw_is_abb_s_other_representation_singularity():
+    # found by minimising |e_SW x h4|; it lies outside the joint limits (q2, q6 beyond them)
+    q = np.radians(
+        [
+            28.2316666771,
+            192.3499936783,
+            135.3318658872,
+            87.6234995792,
+            -20.9179707153,
+            195.5447960955,
+            -60.9966170869,
+        ]
+    )
+    assert not within_limits(q)
+    g = arm_angle_geometry(q)
+    assert np.linalg.norm(np.cross(g.e_sw, g.h4)) < 1e-10
+    with pytest.raises(RepresentationSingularityError) as info:
+        arm_angle(q, "abb", "z")
+    assert "joint axis 4 is parallel to the line from the shoulder to the WCP" in info.value.reason
+    assert np.isfinite(arm_angle(q, "seed", "z"))  # the seed's formula has no such case
+
+
+def test_reference_y_has_its_own_representation_singularity_within_the_limits():
+    # SW along the base y axis: found by solving e_SW . x = e_SW . z = 0 over q2 and q4
+    q = np.radians([42.74, 38.4069008998, 55.4, 27.4521468845, 246.52, 21.17, 88.74])
+    assert within_limits(q)
+    assert representation_measure(q, "abb", "y") < 1e-11
+    with pytest.raises(RepresentationSingularityError):
+        arm_angle(q, "abb", "y")
+    assert np.isfinite(arm_angle(q, "abb", "z"))  # and z is fine there
