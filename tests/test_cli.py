@@ -14,6 +14,7 @@ import pytest
 from yumi_pin import (
     algorithmic_singularities,
     arm_angle,
+    classify,
     config_label,
     fk,
     kinematic_limitation,
@@ -72,6 +73,9 @@ def test_fk_rad_and_text(capsys):
         (["fk", *["0"] * 7, "--reference", "1,0,nan"], "--reference '1,0,nan'"),
         (["arm-angle", *["0"] * 7, "--convention", "kuka"], "invalid choice: 'kuka'"),
         (["fk", *["0"] * 7, "--bogus"], "unrecognized arguments: --bogus"),
+        (["classify", "1", "2"], "a pose is 7 joint values q1..q7 in degrees, got 2"),
+        (["classify", *["0"] * 7, "--tol-deg", "-1"], "must be a non-negative number of degrees"),
+        (["classify", "--file", "/nonexistent/poses.csv"], "no such file"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_2(capsys, argv, message):
@@ -103,10 +107,21 @@ def test_tables(capsys):
     assert code == 0
     for ex in paper_examples():
         assert ex.case in out and ex.condition in out
+    assert "all 23 examples agree with the seed" in out
     code, out, _ = run(capsys, "tables", "--json")
+    assert code == 0
     rows = json.loads(out)
     assert [r["case"] for r in rows] == [ex.case for ex in paper_examples()]
     assert all(r["sv_ratio"] < 1e-3 for r in rows if r["case"] != "Fig4")
+    assert all(r["agrees"] for r in rows)
+
+
+def test_tables_exits_non_zero_when_an_example_disagrees(capsys):
+    code, out, _ = run(capsys, "tables", "--tol-deg", "0.2")
+    assert code == 1
+    assert "2 of 23 examples disagree with the seed: A1c, B4c" in out
+    code, out, _ = run(capsys, "tables", "--json", "--tol-deg", "0.2")
+    assert code == 1 and not all(r["agrees"] for r in json.loads(out))
 
 
 def test_joints(capsys):
@@ -203,3 +218,74 @@ def test_arm_angle_command_at_a_representation_singularity(capsys):
     assert "representation singularity: the line from the shoulder to the WCP" in out
     _, out, _ = run(capsys, "fk", "0", "-20", "0", "-52.251669397876", "0", "30", "0", "--json")
     assert json.loads(out)["arm_angle_deg"]["abb"] is None
+
+
+def test_classify_one_pose(capsys):
+    ex = next(e for e in paper_examples() if e.case == "A3a")
+    code, out, _ = run(capsys, "classify", *map(str, ex.q_deg), "--json")
+    assert code == 0
+    report = json.loads(out)
+    expected = classify(ex.q).to_dict()
+    for key in ("rank", "singular", "cases", "listed", "circuits", "conditions", "distance_deg", "nearest"):
+        assert (
+            report[key] == pytest.approx(expected[key])
+            if key in ("distance_deg", "nearest")
+            else report[key] == expected[key]
+        )
+    assert report["cases"] == ["A3a"] and len(report["lost_motion"]) == 1
+    code, out, _ = run(capsys, "classify", *map(str, ex.q_deg))
+    assert code == 0 and "singular, rank 5: A3a" in out and "two planar pencils" in out
+    code, out, _ = run(capsys, "classify", "--rad", *map(str, ex.q))
+    assert "singular, rank 5: A3a" in out
+    code, out, _ = run(capsys, "classify", "30", "-89.48", "17.32", "-62.73", "122", "80.72", "30")
+    assert code == 0 and "regular (rank 6)" in out
+
+
+def test_classify_csv_and_npy_files(capsys, tmp_path):
+    poses = [ex.q_deg for ex in paper_examples()]
+    csv_path = tmp_path / "poses.csv"
+    csv_path.write_text("q1,q2,q3,q4,q5,q6,q7\n" + "\n".join(",".join(map(str, q)) for q in poses) + "\n")
+    code, out, _ = run(capsys, "classify", "--file", str(csv_path), "--json")
+    assert code == 0
+    reports = json.loads(out)
+    assert len(reports) == len(poses)
+    np.testing.assert_allclose([r["q_deg"] for r in reports], poses, atol=1e-12)
+    for r, ex in zip(reports, paper_examples(), strict=True):
+        assert (ex.case in r["cases"]) if ex.singular else not r["singular"]
+    npy_path = tmp_path / "poses.npy"
+    np.save(npy_path, np.radians(np.array(poses[:3])))
+    code, out, _ = run(capsys, "classify", "--file", str(npy_path), "--rad", "--json")
+    assert [r["cases"] for r in json.loads(out)] == [r["cases"] for r in reports[:3]]
+    code, out, _ = run(capsys, "classify", "--file", str(csv_path))
+    assert code == 0 and "line 2" in out and "A1a" in out and "unlisted" not in out
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        ("q1,q2,q3,q4,q5,q6,q7\n1,2,3,4,5,6,7\n1,2,x,4,5,6,7\n", "line 3: q3: 'x' is not a number"),
+        ("q1,q2,q3,q4,q5,q6,q7\n1,2,3,4,5,6\n", "line 2: 6 values, but the header has 7 columns"),
+        ("a,b,c\n1,2,3\n", "line 1: the header must name q1..q7; missing q1"),
+        ("", "empty"),
+        ("q1,q2,q3,q4,q5,q6,q7\n", "no poses after the header"),
+        ("q1,q2,q3,q4,q5,q6,q7\n1,2,3,nan,5,6,7\n", "line 2: a pose must be 7 finite numbers"),
+    ],
+)
+def test_classify_bad_files_name_the_line(capsys, tmp_path, content, message):
+    path = tmp_path / "bad.csv"
+    path.write_text(content)
+    code, out, err = run(capsys, "classify", "--file", str(path))
+    assert code == 2 and out == ""
+    assert message in err and "Traceback" not in err and err.count("\n") == 1
+
+
+def test_classify_bad_npy(capsys, tmp_path):
+    path = tmp_path / "bad.npy"
+    np.save(path, np.zeros((3, 6)))
+    code, _, err = run(capsys, "classify", "--file", str(path))
+    assert code == 2 and "expected an n x 7 array" in err
+    path.write_bytes(b"not numpy")
+    code, _, err = run(capsys, "classify", "--file", str(path))
+    assert code == 2 and "not a readable .npy array" in err
+    code, _, err = run(capsys, "classify", "1", "2", "3", "4", "5", "6", "7", "--file", str(path))
+    assert code == 2 and "not both" in err

@@ -20,6 +20,7 @@ import pinocchio as pin
 from yumi_pin import __version__
 from yumi_pin.algorithmic import algorithmic_singularities
 from yumi_pin.arm_angles import CONVENTIONS, REFERENCES, RepresentationSingularityError, arm_angle
+from yumi_pin.classification import TOL_DEG, Classification, classify
 from yumi_pin.configuration import config_label, kinematic_limitation
 from yumi_pin.geometry import JOINTS, NQ
 from yumi_pin.model import as_joint_vector, fk, matrix_to_rpy, within_limits
@@ -203,17 +204,154 @@ def _cmd_urdf(args: argparse.Namespace) -> int:
 
 
 def _cmd_tables(args: argparse.Namespace) -> int:
-    rows = tables()
+    rows = tables(args.tol_deg)
+    failed = [row.case for row in rows if not row.agrees]
     if args.json:
         print(json.dumps([row.to_dict() for row in rows]))
-        return 0
-    print("The seed's example poses (Tables 2-3, category C, Fig. 4).")
-    print("sv ratio: smallest / largest singular value of J (screws about the base origin,")
-    print("linear rows divided by the forearm length f); ~0 means singular.")
+        return 1 if failed else 0
+    print("The seed's example poses (Tables 2-3, category C, Fig. 4), classified by yumi-pin.")
+    print(
+        f"rank, cases: at the nearest exactly singular pose within {args.tol_deg:g} deg (joint-space norm);"
+    )
+    print("dist: joint-space distance to it (deg; for a regular pose, to the nearest singular pose found);")
+    print("sv ratio: smallest / largest singular value of J at the printed pose (~0: close to singular).")
     print()
-    print(f"{'case':<5} {'cat':<4} {'rank':>4} {'sv ratio':>9}  seed's condition")
+    head = f"{'case':<5} {'rank':>4} {'rank':>4} {'cases found':<24} {'dist':>7} {'sv ratio':>9}  {'ok':<3}"
+    print(f"{head} seed's condition")
+    print(f"{'':<5} {'seed':>4} {'ours':>4}")
     for row in rows:
-        print(f"{row.case:<5} {row.category:<4} {row.seed_rank:>4} {row.sv_ratio:>9.1e}  {row.condition}")
+        dist = "-" if row.distance_deg is None else f"{row.distance_deg:.3f}"
+        found = ", ".join(row.cases) or ("none" if row.rank == 6 else "singular, unlisted")
+        ok = "yes" if row.agrees else "NO"
+        cells = f"{row.case:<5} {row.seed_rank:>4} {row.rank:>4} {found:<24} {dist:>7} {row.sv_ratio:>9.1e}"
+        print(f"{cells}  {ok:<3} {row.condition}")
+    print()
+    if failed:
+        print(f"{len(failed)} of {len(rows)} examples disagree with the seed: {', '.join(failed)}")
+        return 1
+    print(f"all {len(rows)} examples agree with the seed")
+    return 0
+
+
+def _read_poses(path_text: str, radians: bool) -> list[tuple[str, np.ndarray]]:
+    """(label, q in radians) per pose of a .csv (header q1..q7) or .npy (n x 7) file."""
+    from pathlib import Path
+
+    path = Path(path_text)
+    if not path.is_file():
+        raise UsageError(f"{path}: no such file")
+    unit = "radians" if radians else "degrees"
+    if path.suffix.lower() == ".npy":
+        try:
+            data = np.load(path, allow_pickle=False)
+        except (OSError, ValueError) as exc:
+            raise UsageError(f"{path}: not a readable .npy array ({exc})") from None
+        if data.ndim == 1 and data.shape == (NQ,):
+            data = data[None, :]
+        if data.ndim != 2 or data.shape[1] != NQ or not np.issubdtype(data.dtype, np.number):
+            raise UsageError(
+                f"{path}: expected an n x {NQ} array of joint values in {unit}, got {data.dtype} {data.shape}"
+            )
+        out = []
+        for i, row in enumerate(data.astype(float)):
+            try:
+                out.append((f"row {i}", as_joint_vector(row if radians else np.radians(row))))
+            except ValueError as exc:
+                raise UsageError(f"{path}: row {i}: {exc}") from None
+        if not out:
+            raise UsageError(f"{path}: no poses")
+        return out
+    import csv
+
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UsageError(f"{path}: cannot read ({exc})") from None
+    lines = text.splitlines()
+    rows = [
+        (n, line)
+        for n, line in enumerate(lines, start=1)
+        if line.strip() and not line.lstrip().startswith("#")
+    ]
+    if not rows:
+        raise UsageError(f"{path}: empty (expected a header q1..q7 and one pose a row)")
+    header_line, header = rows[0][0], next(csv.reader([rows[0][1]]))
+    names = [h.strip().lower() for h in header]
+    wanted = [f"q{i}" for i in range(1, NQ + 1)]
+    missing = [w for w in wanted if w not in names]
+    if missing:
+        raise UsageError(
+            f"{path} line {header_line}: the header must name q1..q7; missing {', '.join(missing)}"
+        )
+    cols = [names.index(w) for w in wanted]
+    out = []
+    for n, line in rows[1:]:
+        cells = next(csv.reader([line]))
+        if len(cells) != len(names):
+            raise UsageError(f"{path} line {n}: {len(cells)} values, but the header has {len(names)} columns")
+        values = []
+        for w, c in zip(wanted, cols, strict=True):
+            try:
+                values.append(float(cells[c]))
+            except ValueError:
+                raise UsageError(f"{path} line {n}: {w}: {cells[c].strip()!r} is not a number") from None
+        q = np.array(values)
+        try:
+            out.append((f"line {n}", as_joint_vector(q if radians else np.radians(q))))
+        except ValueError as exc:
+            raise UsageError(f"{path} line {n}: {exc}") from None
+    if not out:
+        raise UsageError(f"{path}: no poses after the header")
+    return out
+
+
+def _classification_text(result: Classification) -> list[str]:
+    lines = [f"q1..q7 (deg):   {'  '.join(_fixed(v) for v in np.degrees(result.q))}"]
+    if not result.singular:
+        far = "none found" if result.distance_deg is None else f"{result.distance_deg:.3f} deg away"
+        lines.append(
+            f"regular (rank 6): no exactly singular pose within {result.tol_deg:g} deg (nearest: {far})"
+        )
+        return lines
+    kind = ", ".join(result.cases) if result.listed else "not one of the seed's cases (listed: false)"
+    lines.append(f"singular, rank {result.rank}: {kind}")
+    lines.append(f"  nearest exactly singular pose, {result.distance_deg:.4f} deg away (deg):")
+    lines.append(f"    {'  '.join(_fixed(v) for v in np.degrees(result.nearest))}")
+    lines.append("  dependent joint axes there (circuits):")
+    lines += [f"    {{{', '.join(map(str, r.axes))}}}: {r.text}" for r in result.relations]
+    lines.append("  lost motion (wrenches reciprocal to every joint screw, base frame, mm):")
+    for w in result.lost_motion:
+        if w.axis is None:
+            lines.append(
+                f"    pure moment about {'  '.join(f'{v:.4f}' for v in w.moment)}: a rotation is lost"
+            )
+        else:
+            p = "  ".join(_fixed(v * 1000, 2) for v in w.axis.point)
+            d = "  ".join(f"{v:.4f}" for v in w.axis.direction)
+            lines.append(f"    axis through ({p}) along ({d}), pitch {w.pitch * 1000:.2f} mm")
+    return lines
+
+
+def _cmd_classify(args: argparse.Namespace) -> int:
+    if args.file is not None:
+        if args.q:
+            raise UsageError("give either joint values or --file, not both")
+        poses = _read_poses(args.file, args.rad)
+    else:
+        poses = [("pose", _parse_pose(args.q, args.rad))]
+    results = [(label, classify(q, args.tol_deg)) for label, q in poses]
+    if args.json:
+        docs = [r.to_dict() for _, r in results]
+        print(json.dumps(docs if args.file is not None else docs[0]))
+        return 0
+    if args.file is None:
+        print("\n".join(_classification_text(results[0][1])))
+        return 0
+    print(f"{'pose':<10} {'singular':<8} {'rank':>4} {'cases':<26} {'dist (deg)':>10}")
+    for label, r in results:
+        cases = ", ".join(r.cases) if r.listed else ("unlisted" if r.singular else "-")
+        dist = "-" if r.distance_deg is None else f"{r.distance_deg:.4f}"
+        print(f"{label:<10} {'yes' if r.singular else 'no':<8} {r.rank:>4} {cases:<26} {dist:>10}")
     return 0
 
 
@@ -252,6 +390,27 @@ def _accept_negative_numbers(parser: argparse.ArgumentParser) -> None:
         parser._negative_number_matcher = _NEGATIVE_NUMBER
 
 
+def _tol_deg(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"{text!r} must be a non-negative number of degrees")
+    return value
+
+
+def _add_tol(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--tol-deg",
+        type=_tol_deg,
+        default=TOL_DEG,
+        metavar="DEG",
+        help="singular within this joint-space distance (deg) of an exactly singular pose "
+        f"(default {TOL_DEG:g})",
+    )
+
+
 def _add_reference(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--reference",
@@ -271,8 +430,12 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"yumi-pin {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
-    p = sub.add_parser("tables", help="the seed's example poses with their singular-value ratio (main job)")
+    p = sub.add_parser(
+        "tables",
+        help="the seed's example poses, classified; exits 1 if any disagrees with the seed (main job)",
+    )
     p.add_argument("--json", action="store_true", help="print a JSON array")
+    _add_tol(p)
     p.set_defaults(func=_cmd_tables)
 
     p = sub.add_parser("fk", help="tool0 pose of a joint position")
@@ -299,6 +462,17 @@ def build_parser() -> argparse.ArgumentParser:
     _add_reference(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_arm_angle)
+
+    p = sub.add_parser("classify", help="kinematic singularity classification (the seed's cases) of poses")
+    _accept_negative_numbers(p)
+    p.add_argument("q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad)")
+    p.add_argument("--rad", action="store_true", help="joint values (also in --file) are in radians")
+    p.add_argument(
+        "--file", metavar="PATH", help="poses to classify: .csv with a header q1..q7, or .npy (n x 7)"
+    )
+    _add_tol(p)
+    p.add_argument("--json", action="store_true", help="print JSON: one object, or an array for --file")
+    p.set_defaults(func=_cmd_classify)
 
     p = sub.add_parser("urdf", help="write the generated URDF")
     p.add_argument("-o", "--output", metavar="PATH", help="file to write (default: standard output)")

@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.geometry import NQ
 from yumi_pin.model import as_joint_vector
-from yumi_pin.screws import dimensionless_jacobian
+from yumi_pin.screws import dimensionless_jacobian, screw_derivatives
 
 __all__ = [
     "ConfigLabel",
@@ -68,20 +68,14 @@ _KEEP = np.array([0, 1, 3, 4, 5, 6])  # the columns of J_-3
 
 
 def _minor3_and_gradient(q: np.ndarray) -> tuple[float, np.ndarray]:
-    """det J_-3 and its gradient over q, from the screw derivatives d S_i/d q_k = [S_k, S_i] (k < i)."""
-    s = _screw_columns(q)
-    w, v = s[:3].T, s[3:].T  # (7, 3): directions and moments of the joint screws
-    # Lie bracket of screw k (rows) with screw i (columns), in [angular; linear] form: (7, 7, 6)
-    wk, vk, wi, vi = w[:, None], v[:, None], w[None, :], v[None, :]
-    bracket = np.concatenate([np.cross(wk, wi), np.cross(wk, vi) + np.cross(vk, wi)], axis=2)
-    a = s[:, _KEEP]
-    # Jacobi's formula column by column: d det / d q_k = sum_j det(a with column j replaced by d a_j / d q_k)
+    """det J_-3 and its gradient over q (Jacobi's formula on the screw derivatives)."""
+    a = _screw_columns(q)[:, _KEEP]
+    d = screw_derivatives(q)
+    # d det / d q_k = sum_j det(a with column j replaced by d a_j / d q_k)
     replaced = np.broadcast_to(a, (7, 6, 6, 6)).copy()
     for j, i in enumerate(_KEEP):
-        replaced[:, j, :, j] = bracket[:, i, :]
-    moved = _KEEP[None, :] > np.arange(7)[:, None]  # joint k moves axis i only if k < i
-    grad = np.sum(np.linalg.det(replaced) * moved, axis=1)
-    return float(np.linalg.det(a)), grad
+        replaced[:, j, :, j] = d[:, i, :]
+    return float(np.linalg.det(a)), np.sum(np.linalg.det(replaced), axis=1)
 
 
 @dataclass(frozen=True, eq=False)

@@ -21,6 +21,7 @@ __all__ = [
     "Line",
     "dimensionless_jacobian",
     "joint_axes",
+    "screw_derivatives",
     "seed_screws",
     "singular_value_ratio",
     "singular_values",
@@ -130,3 +131,18 @@ def singular_value_ratio(q: ArrayLike, length: float = CHARACTERISTIC_LENGTH) ->
     """Smallest over largest singular value of :func:`singular_values`: 0 at a singularity."""
     s = singular_values(q, length)
     return float(s[-1] / s[0])
+
+
+def screw_derivatives(q: ArrayLike, length: float = CHARACTERISTIC_LENGTH) -> np.ndarray:
+    """``D[k, i] = d S_i / d q_k`` (7, 7, 6) for the columns of :func:`dimensionless_jacobian`
+    with ``angular_first=True``.
+
+    Turning joint k moves the axes after it: ``d S_i/d q_k = [S_k, S_i]`` (the Lie bracket of the
+    two twists, ``[w_k x w_i; w_k x v_i + v_k x w_i]``) for k < i, and 0 for k >= i.
+    """
+    s = dimensionless_jacobian(q, length, angular_first=True)
+    w, v = s[:3].T, s[3:].T
+    wk, vk, wi, vi = w[:, None], v[:, None], w[None, :], v[None, :]
+    bracket = np.concatenate([np.cross(wk, wi), np.cross(wk, vi) + np.cross(vk, wi)], axis=2)
+    later = np.arange(7)[None, :] > np.arange(7)[:, None]
+    return bracket * later[:, :, None]

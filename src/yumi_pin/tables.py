@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
-from yumi_pin.examples import paper_examples
+from yumi_pin.classification import TOL_DEG, classify
+from yumi_pin.examples import PaperExample, paper_examples
 from yumi_pin.screws import singular_value_ratio
 
 __all__ = ["TableRow", "tables"]
@@ -12,10 +13,13 @@ __all__ = ["TableRow", "tables"]
 
 @dataclass(frozen=True)
 class TableRow:
-    """One example pose with what the seed says of it and what the model computes.
+    """One example pose: what the seed says of it and what yumi-pin computes.
 
-    ``sv_ratio`` is the smallest over the largest singular value of J (screws about the base
-    origin, linear rows divided by the forearm length f): ~0 at a singularity.
+    ``sv_ratio``: smallest over largest singular value of J at the printed pose (screws about the
+    base origin, linear rows divided by the forearm length f). ``rank``, ``cases``,
+    ``distance_deg``: :func:`yumi_pin.classify` of the printed pose (the rank and cases at the
+    nearest exactly singular pose, and the joint-space distance to it). ``agrees``: the seed's case
+    is among ``cases`` and the ranks match (for Fig. 4: the pose is not singular).
     """
 
     case: str
@@ -24,21 +28,37 @@ class TableRow:
     condition: str
     q_deg: tuple[float, ...]
     sv_ratio: float
+    rank: int
+    cases: tuple[str, ...]
+    distance_deg: float | None
+    agrees: bool
 
     def to_dict(self) -> dict:
-        return asdict(self)
+        d = asdict(self)
+        d["cases"] = list(self.cases)
+        return d
 
 
-def tables() -> list[TableRow]:
+def _row(ex: PaperExample, tol_deg: float) -> TableRow:
+    result = classify(ex.q, tol_deg)
+    if ex.singular:
+        agrees = result.singular and ex.case in result.cases and result.rank == ex.rank
+    else:
+        agrees = not result.singular
+    return TableRow(
+        case=ex.case,
+        category=ex.category,
+        seed_rank=ex.rank,
+        condition=ex.condition,
+        q_deg=ex.q_deg,
+        sv_ratio=singular_value_ratio(ex.q),
+        rank=result.rank,
+        cases=tuple(result.cases),
+        distance_deg=result.distance_deg,
+        agrees=agrees,
+    )
+
+
+def tables(tol_deg: float = TOL_DEG) -> list[TableRow]:
     """One :class:`TableRow` per example pose of the seed, in the seed's order."""
-    return [
-        TableRow(
-            case=ex.case,
-            category=ex.category,
-            seed_rank=ex.rank,
-            condition=ex.condition,
-            q_deg=ex.q_deg,
-            sv_ratio=singular_value_ratio(ex.q),
-        )
-        for ex in paper_examples()
-    ]
+    return [_row(ex, tol_deg) for ex in paper_examples()]
