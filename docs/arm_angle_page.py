@@ -12,17 +12,18 @@ ABB's angle is a plain planar angle and the seed's is not.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import itertools
 import math
-import re
 import sys
 from pathlib import Path
 
 import numpy as np
 
 import yumi_pin
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import pages  # docs/pages.py, beside this script
 
 HERE = Path(__file__).resolve().parent
 PAGE = HERE / "arm-angle.md"
@@ -163,12 +164,40 @@ def cli_example() -> str:
     return "```text\n$ yumi-pin " + " ".join(argv) + "\n" + out.getvalue().rstrip() + "\n```"
 
 
+def fig4_table() -> str:
+    """Following the self-motion from Fig. 4 to raise the arm angle: it stops at an extremum."""
+    q = yumi_pin.paper_example("Fig4").q
+    head = "| arm angle turned (deg) | d psi/dq . n (rad/rad) | joint 3 in n | det J_-3 |"
+    lines = [head + " to det J_-3 = 0 (deg) |", "|---|---|---|---|---|"]
+    for turned in (0.0, 0.1, 0.15, 0.156):
+        x = yumi_pin.move_arm_angle(q, math.radians(turned), max_step=math.radians(0.01)) if turned else q
+        boundary = _deg(math.degrees(yumi_pin.kinematic_limitation(x).distance), 3)
+        lines.append(
+            f"| {turned:g} | {yumi_pin.arm_angle_rate(x):.4f} | {yumi_pin.null_space(x)[2, 0]:.4f} | "
+            f"{yumi_pin.jacobian_minor(x, 3):.4f} | {boundary} |"
+        )
+    try:
+        yumi_pin.move_arm_angle(q, math.radians(10))
+        up = "reached"
+    except yumi_pin.ArmAngleError as exc:
+        up = str(exc).split(" (d psi")[0]  # the measure's last digits depend on where the search stopped
+    down = yumi_pin.move_arm_angle(q, math.radians(-10))
+    lines.append("")
+    lines.append(f"`move_arm_angle(fig4, +10 deg)`: {up}.")
+    lines.append("")
+    lines.append(
+        f"`move_arm_angle(fig4, -10 deg)`: reached, q = ({', '.join(_deg(v) for v in np.degrees(down))}) deg."
+    )
+    return "\n".join(lines)
+
+
 TABLES = {
     "robotstudio": robotstudio_table,
     "sweep": sweep_table,
     "singularities": singularity_table,
     "ik": ik_table,
     "cli": cli_example,
+    "fig4": fig4_table,
 }
 
 
@@ -350,39 +379,15 @@ def figure() -> str:
     return svg.render([BLUE, RED, GREY])
 
 
-def _render_page(text: str) -> str:
-    for name, make in TABLES.items():
-        pattern = re.compile(rf"(<!-- generated: {name} -->\n)(?:.*?\n)?(<!-- end: {name} -->)", re.DOTALL)
-        if not pattern.search(text):
-            raise SystemExit(f"{PAGE}: no '<!-- generated: {name} -->' ... '<!-- end: {name} -->' block")
-        text = pattern.sub(lambda m, make=make: m.group(1) + make() + "\n" + m.group(2), text)
-    return text
+def outputs() -> dict[Path, str]:
+    """The page and the figure as the code makes them now."""
+    return {PAGE: pages.render(PAGE, TABLES), FIGURE: figure()}
 
 
 def stale() -> list[str]:
     """Files of the page that differ from what the code generates now."""
-    out = []
-    if PAGE.read_text(encoding="utf-8") != _render_page(PAGE.read_text(encoding="utf-8")):
-        out.append(str(PAGE))
-    if not FIGURE.is_file() or FIGURE.read_text(encoding="utf-8") != figure():
-        out.append(str(FIGURE))
-    return out
-
-
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true", help="only report files that are out of date")
-    args = parser.parse_args(argv)
-    if args.check:
-        old = stale()
-        for path in old:
-            print(f"out of date: {path} (run python docs/arm_angle_page.py)", file=sys.stderr)
-        return 1 if old else 0
-    PAGE.write_text(_render_page(PAGE.read_text(encoding="utf-8")), encoding="utf-8")
-    FIGURE.write_text(figure(), encoding="utf-8")
-    print(f"wrote {PAGE} and {FIGURE}")
-    return 0
+    return pages.stale(outputs())
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    raise SystemExit(pages.main(None, outputs, __doc__.splitlines()[0], Path(__file__).name))

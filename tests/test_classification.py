@@ -12,9 +12,11 @@ from yumi_pin import (
     classify,
     dimensionless_jacobian,
     jacobian,
+    jacobian_minor,
     joint_axes,
     paper_example,
     paper_examples,
+    within_limits,
 )
 from yumi_pin.classification import CASE_KINDS, balanced_screws, circuits, screw_rank
 
@@ -226,3 +228,33 @@ def test_tolerance_decides():
     ex = paper_example("A2b")  # its printed pose is 0.146 deg from its case's exact pose
     assert "A2b" in classify(ex.q, tol_deg=0.15).cases
     assert "A2b" not in classify(ex.q, tol_deg=0.14).cases
+
+
+def test_q2_zero_singular_poses_outside_the_seeds_category_a():
+    # L1 = L3 and det J_-3 = 0 (solved over q4), within the joint limits: no case of Table 2 holds
+    q = np.radians([30, 0, 41.074771, -68.834244, 6.606213, 61.802507, 30])
+    assert within_limits(q)
+    result = classify(q)
+    assert result.singular and result.rank == 5 and not result.listed and result.cases == []
+    assert (1, 3) in result.circuits
+    assert all(len(c) == 6 for c in result.circuits if c != (1, 3))
+    assert abs(jacobian_minor(q, 3)) < 1e-7  # printed to 1e-6 deg
+
+
+def test_b4c_and_a1c_are_farther_than_0_2_deg_from_their_cases():
+    b4c, a1c = paper_example("B4c").q, paper_example("A1c").q
+    # B4c: an independent projection onto det J_-7 = 0 (q6 = 0 held, so L5 = L7) gives the distance
+    x = b4c.copy()
+    for _ in range(30):
+        h, f = 1e-7, jacobian_minor(x, 7)
+        g = np.array(
+            [(jacobian_minor(x + h * e, 7) - jacobian_minor(x - h * e, 7)) / (2 * h) for e in np.eye(7)]
+        )
+        g[5] = 0.0
+        x = b4c - ((f + g @ (b4c - x)) / (g @ g)) * g
+    result = classify(b4c)
+    assert math.degrees(np.linalg.norm(x - b4c)) == pytest.approx(result.singular_distance_deg, abs=1e-6)
+    assert 0.2 < result.singular_distance_deg < 0.3
+    assert not classify(b4c, tol_deg=0.2).singular
+    assert 0.2 < classify(a1c).case_distances_deg["A1c"] < 0.3
+    assert "A1c" not in classify(a1c, tol_deg=0.25).cases and "A1c" in classify(a1c, tol_deg=0.26).cases

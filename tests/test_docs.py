@@ -40,16 +40,9 @@ def test_ci_runs_the_readme_test_command():
     assert _quick_start()[1] in ci
 
 
-def _arm_angle_page():
-    spec = importlib.util.spec_from_file_location("arm_angle_page", REPO / "docs" / "arm_angle_page.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_arm_angle_page_matches_the_code():
     # the tables and the figure are regenerated from the code and must equal the committed files
-    assert _arm_angle_page().stale() == []
+    assert _page_module("arm_angle_page").stale() == []
 
 
 def test_arm_angle_figure_is_well_formed_svg():
@@ -81,3 +74,22 @@ def test_arm_angle_page_prose_numbers_come_from_the_code():
     )
     tilts = [arm_angle_geometry(np.radians([v] * 7)) for v in (0, 20, 30, -40, -80)]
     assert max(np.degrees(np.arcsin(abs(t.e_sw @ t.h4))) for t in tilts) <= 0.3
+
+
+def _page_module(name: str):
+    spec = importlib.util.spec_from_file_location(name, REPO / "docs" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_classification_page_and_readme_match_the_code():
+    assert _page_module("classification_page").stale() == []
+
+
+def test_readme_python_example_runs():
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```python\n(.*?)\n```", text, flags=re.DOTALL)
+    assert blocks
+    for block in blocks:
+        exec(compile(block, "README.md", "exec"), {})

@@ -13,6 +13,7 @@ from yumi_pin import (
     ArmAngleError,
     arm_angle,
     arm_angle_jacobian,
+    arm_angle_rate,
     fk,
     jacobian,
     jacobian_minor,
@@ -122,3 +123,17 @@ def test_counter_rotation_at_q2_or_q6_zero_keeps_pose_and_arm_angle(random_poses
             ArmAngleError, match=r"moved the arm angle by 0\.000 of 10\.000 deg.*does not change"
         ):
             move_arm_angle(q, math.radians(10))
+
+
+def test_fig4_kinematic_limitation_is_an_arm_angle_maximum():
+    # The seed: at Fig. 4 the controller "cannot rotate the arm angle in one direction". Raising the
+    # arm angle stops at an extremum along the self-motion; lowering it is free.
+    q = paper_example("Fig4").q
+    with pytest.raises(ArmAngleError, match=r"moved the arm angle by 0\.1\d\d of 10\.000 deg.*augmentation"):
+        move_arm_angle(q, math.radians(10))
+    down = move_arm_angle(q, math.radians(-10))
+    np.testing.assert_allclose(fk(down), fk(q), atol=1e-9)
+    # near the stop, joint 3 stops moving along the self-motion too: det J_-3 -> 0 with the rate
+    near = move_arm_angle(q, math.radians(0.156), max_step=math.radians(0.01))
+    assert abs(arm_angle_rate(near)) < 0.15 * abs(arm_angle_rate(q))
+    assert abs(jacobian_minor(near, 3)) < 0.15 * abs(jacobian_minor(q, 3))

@@ -1,0 +1,51 @@
+"""Generated blocks of the docs: the text between ``<!-- generated: NAME -->`` and ``<!-- end: NAME -->``.
+
+Each page script (``arm_angle_page.py``, ``classification_page.py``) says which files it writes and
+how; this module rewrites them, or with ``--check`` only reports those that differ from what the
+code computes now (a test runs that, so the docs cannot drift from the code).
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+__all__ = ["main", "render", "stale"]
+
+
+def render(path: Path, blocks: dict[str, Callable[[], str]]) -> str:
+    """The text of ``path`` with every generated block replaced by what its function returns now."""
+    text = path.read_text(encoding="utf-8")
+    for name, make in blocks.items():
+        pattern = re.compile(rf"(<!-- generated: {name} -->\n)(?:.*?\n)?(<!-- end: {name} -->)", re.DOTALL)
+        if not pattern.search(text):
+            raise SystemExit(f"{path}: no '<!-- generated: {name} -->' ... '<!-- end: {name} -->' block")
+        text = pattern.sub(lambda m, make=make: m.group(1) + make() + "\n" + m.group(2), text)
+    return text
+
+
+def stale(outputs: dict[Path, str]) -> list[str]:
+    """The files whose content differs from ``outputs`` (path -> expected text)."""
+    return [str(p) for p, text in outputs.items() if not p.is_file() or p.read_text(encoding="utf-8") != text]
+
+
+def main(
+    argv: list[str] | None, outputs: Callable[[], dict[Path, str]], description: str, script: str
+) -> int:
+    """The command line of a page script: write its files, or with ``--check`` report stale ones."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--check", action="store_true", help="only report files that are out of date")
+    args = parser.parse_args(argv)
+    expected = outputs()
+    if args.check:
+        old = stale(expected)
+        for path in old:
+            print(f"out of date: {path} (run python docs/{script})", file=sys.stderr)
+        return 1 if old else 0
+    for path, text in expected.items():
+        path.write_text(text, encoding="utf-8")
+        print(f"wrote {path}")
+    return 0
