@@ -28,7 +28,7 @@ from numpy.typing import ArrayLike
 from yumi_pin.geometry import CHARACTERISTIC_LENGTH, NQ
 from yumi_pin.lines import LineRelation, describe
 from yumi_pin.model import as_joint_vector
-from yumi_pin.screws import dimensionless_jacobian, joint_axes, screw_derivatives
+from yumi_pin.screws import Line, dimensionless_jacobian, joint_axes, screw_derivatives
 
 __all__ = [
     "CASES",
@@ -74,22 +74,32 @@ CASES: dict[str, tuple[tuple[int, ...], tuple[int, ...]]] = {
     "C": ((2, 4, 6), (1, 3, 5, 7)),
 }
 
-#: The seed's words for each case's two conditions (kinds of :mod:`yumi_pin.lines`).
+_COINCIDENT, _PARALLEL, _CONCURRENT = "coincident", "parallel and coplanar", "concurrent and coplanar"
+_PENCILS, _REGULUS, _SKEW = (
+    "two planar pencils with a common line",
+    "belong to a regulus",
+    "concurrent with two skew lines",
+)
+
+#: The seed's words for each case's two conditions (kinds of :mod:`yumi_pin.lines`), from Section 3.
 CASE_KINDS: dict[str, tuple[str, str]] = {
-    name: (
-        "parallel and coplanar" if name == "C" else "coincident",
-        {
-            1: "coincident",
-            2: "parallel and coplanar" if name[2:] == "a" else "concurrent and coplanar",
-            3: "belong to a regulus"
-            if name in ("A3b", "B3b", "B3c")
-            else "two planar pencils with a common line",
-            4: "concurrent with two skew lines",
-        }[int(name[1])]
-        if name != "C"
-        else "coplanar",
-    )
-    for name in CASES
+    **{f"{cat}1{sub}": (_COINCIDENT, _COINCIDENT) for cat in "AB" for sub in "abc"},
+    "A2a": (_COINCIDENT, _PARALLEL),
+    "A2b": (_COINCIDENT, _CONCURRENT),
+    "A3a": (_COINCIDENT, _PENCILS),
+    "A3b": (_COINCIDENT, _REGULUS),
+    "A3c": (_COINCIDENT, _PENCILS),
+    "A4a": (_COINCIDENT, _SKEW),
+    "A4b": (_COINCIDENT, _SKEW),
+    "B2a": (_COINCIDENT, _PARALLEL),
+    "B2b": (_COINCIDENT, _CONCURRENT),
+    "B3a": (_COINCIDENT, _PENCILS),
+    "B3b": (_COINCIDENT, _REGULUS),
+    "B3c": (_COINCIDENT, _REGULUS),
+    "B4a": (_COINCIDENT, _SKEW),
+    "B4b": (_COINCIDENT, _SKEW),
+    "B4c": (_COINCIDENT, _SKEW),
+    "C": (_PARALLEL, "coplanar"),
 }
 
 #: Default tolerance: a pose within 0.3 deg (joint-space norm) of an exactly singular pose is singular.
@@ -278,7 +288,7 @@ class Wrench:
     """
 
     vector: np.ndarray
-    axis: object  # yumi_pin.Line | None
+    axis: Line | None
     pitch: float
 
     @property
@@ -305,8 +315,6 @@ def lost_motion(q: ArrayLike, rank: int | None = None) -> tuple[Wrench, ...]:
 
     ``rank`` defaults to :func:`screw_rank` at ``q``; at a regular pose the result is empty.
     """
-    from yumi_pin.screws import Line
-
     s = dimensionless_jacobian(q, angular_first=True)  # [w; v / f] about the base origin
     rank = screw_rank(s) if rank is None else rank
     u, _, _ = np.linalg.svd(s)
@@ -409,13 +417,12 @@ def classify(q: ArrayLike, tol_deg: float = TOL_DEG) -> Classification:
        relations and lost motion are those of that pose.
     """
     q = as_joint_vector(q)
-    if (
-        isinstance(tol_deg, bool)
-        or not isinstance(tol_deg, int | float)
-        or not (math.isfinite(tol_deg) and tol_deg >= 0)
-    ):
+    try:
+        tol = math.radians(float(tol_deg))
+    except (TypeError, ValueError):
+        tol = math.nan
+    if isinstance(tol_deg, bool) or not (math.isfinite(tol) and tol >= 0):
         raise ValueError(f"tol_deg must be a non-negative number of degrees, got {tol_deg!r}")
-    tol = math.radians(tol_deg)
     generic = nearest_singular(q, 1)
     d_any = math.degrees(generic.distance) if generic.converged else None
     if not generic.converged or generic.distance > tol:
@@ -430,7 +437,7 @@ def classify(q: ArrayLike, tol_deg: float = TOL_DEG) -> Classification:
             distance_deg=d_any,
             nearest=generic.q if generic.converged else None,
             lost_motion=(),
-            tol_deg=tol_deg,
+            tol_deg=float(tol_deg),
             singular_distance_deg=d_any,
         )
     balanced = balanced_screws(dimensionless_jacobian(q, angular_first=True))
@@ -482,7 +489,7 @@ def classify(q: ArrayLike, tol_deg: float = TOL_DEG) -> Classification:
         distance_deg=math.degrees(chosen.distance),
         nearest=x,
         lost_motion=lost_motion(x, rank),
-        tol_deg=tol_deg,
+        tol_deg=float(tol_deg),
         singular_distance_deg=d_any,
         case_distances_deg=case_distances,
     )
