@@ -8,11 +8,13 @@ q1..q7 (ABB axes 1, 2, 7, 3, 4, 5, 6).
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import math
 import re
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -233,10 +235,15 @@ def _cmd_tables(args: argparse.Namespace) -> int:
     return 0
 
 
+def _file_pose(values: np.ndarray, radians: bool, where: str) -> np.ndarray:
+    try:
+        return as_joint_vector(values if radians else np.radians(values))
+    except ValueError as exc:
+        raise UsageError(f"{where}: {exc}") from None
+
+
 def _read_poses(path_text: str, radians: bool) -> list[tuple[str, np.ndarray]]:
     """(label, q in radians) per pose of a .csv (header q1..q7) or .npy (n x 7) file."""
-    from pathlib import Path
-
     path = Path(path_text)
     if not path.is_file():
         raise UsageError(f"{path}: no such file")
@@ -252,17 +259,13 @@ def _read_poses(path_text: str, radians: bool) -> list[tuple[str, np.ndarray]]:
             raise UsageError(
                 f"{path}: expected an n x {NQ} array of joint values in {unit}, got {data.dtype} {data.shape}"
             )
-        out = []
-        for i, row in enumerate(data.astype(float)):
-            try:
-                out.append((f"row {i}", as_joint_vector(row if radians else np.radians(row))))
-            except ValueError as exc:
-                raise UsageError(f"{path}: row {i}: {exc}") from None
+        out = [
+            (f"row {i}", _file_pose(row, radians, f"{path}: row {i}"))
+            for i, row in enumerate(data.astype(float))
+        ]
         if not out:
             raise UsageError(f"{path}: no poses")
         return out
-    import csv
-
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
@@ -295,11 +298,7 @@ def _read_poses(path_text: str, radians: bool) -> list[tuple[str, np.ndarray]]:
                 values.append(float(cells[c]))
             except ValueError:
                 raise UsageError(f"{path} line {n}: {w}: {cells[c].strip()!r} is not a number") from None
-        q = np.array(values)
-        try:
-            out.append((f"line {n}", as_joint_vector(q if radians else np.radians(q))))
-        except ValueError as exc:
-            raise UsageError(f"{path} line {n}: {exc}") from None
+        out.append((f"line {n}", _file_pose(np.array(values), radians, f"{path} line {n}")))
     if not out:
         raise UsageError(f"{path}: no poses after the header")
     return out
