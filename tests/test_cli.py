@@ -279,6 +279,22 @@ def test_classify_bad_files_name_the_line(capsys, tmp_path, content, message):
     assert message in err and "Traceback" not in err and err.count("\n") == 1
 
 
+def test_classify_csv_from_a_spreadsheet(capsys, tmp_path):
+    # a byte-order mark, Windows line ends, upper-case names, extra columns in any order, comments
+    path = tmp_path / "sheet.csv"
+    rows = [
+        "# exported",
+        "name,Q7,Q6,Q5,Q4,Q3,Q2,Q1",
+        "A1a,30,30,30,-90,30,0,30",
+        "Fig4,30,80.72,122,-62.73,17.32,-89.48,30",
+    ]
+    path.write_bytes(("\ufeff" + "\r\n".join(rows) + "\r\n").encode("utf-8"))
+    code, out, _ = run(capsys, "classify", "--file", str(path), "--json")
+    assert code == 0
+    reports = json.loads(out)
+    assert reports[0]["cases"] == ["A1a"] and not reports[1]["singular"]
+
+
 def test_classify_bad_npy(capsys, tmp_path):
     path = tmp_path / "bad.npy"
     np.save(path, np.zeros((3, 6)))

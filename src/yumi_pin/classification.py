@@ -347,8 +347,9 @@ class Classification:
     - ``circuits``: minimal dependent sets of joint screws at ``nearest`` (1-based joint numbers);
     - ``relations``/``conditions``: the line geometry of each circuit, as objects and as text;
     - ``nearest``/``distance_deg``: the pose classified (radians) and its joint-space distance in
-      degrees: the lowest-rank, then nearest, exactly singular pose found within the tolerance (for
-      a regular pose: the nearest singular pose found, beyond the tolerance, or None);
+      degrees: of the exactly singular poses found within the tolerance, the one of lowest rank,
+      then one where the most specific of the seed's cases holds, then the nearest (for a regular
+      pose: the nearest singular pose found, beyond the tolerance, or None);
     - ``singular_distance_deg``: distance to the nearest exactly singular pose of any kind;
     - ``case_distances_deg``: each of the seed's cases found within the tolerance, with the distance
       to the nearest pose where it holds exactly;
@@ -413,8 +414,11 @@ def classify(q: ArrayLike, tol_deg: float = TOL_DEG) -> Classification:
     3. Lower rank: for pairs of those cases (the seed's combinations, 3.4), the nearest pose where all
        their circuits hold, kept if it has rank 4 and lies within ``tol_deg``; also the nearest rank-4
        pose of any kind.
-    4. The pose classified is the lowest-rank one found, then the nearest; circuits, cases, line
-       relations and lost motion are those of that pose.
+    4. The pose classified is the lowest-rank one found; among equal ranks, one where one of the
+       seed's cases holds (the most specific: the smallest circuits), then the nearest. So a pose is
+       put in a case whenever that case's exact pose is within the tolerance, even where an
+       unlisted singular pose is nearer. Circuits, cases, line relations and lost motion are those
+       of the pose classified.
     """
     q = as_joint_vector(q)
     try:

@@ -267,7 +267,7 @@ def _read_poses(path_text: str, radians: bool) -> list[tuple[str, np.ndarray]]:
             raise UsageError(f"{path}: no poses")
         return out
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")  # a spreadsheet may start the file with a BOM
     except (OSError, UnicodeDecodeError) as exc:
         raise UsageError(f"{path}: cannot read ({exc})") from None
     lines = text.splitlines()
