@@ -13,6 +13,7 @@ from yumi_pin import (
     algorithmic_singularities,
     arm_angle,
     arm_angle_jacobian,
+    arm_angle_rate,
     fk,
     frame_placement,
     jacobian,
@@ -30,7 +31,7 @@ def test_augmentation_example():
     assert list(found) == ["augmentation"]
     assert found.measures["augmentation"] < ALGORITHMIC_TOL
     assert found.measures["shoulder"] > 0.5 and found.measures["wrist"] > 0.3
-    # J keeps full rank: its smallest singular value is far above the seed's singular examples (1e-4)
+    # J keeps full rank: its ratio is far above the seed's singular examples (1.2e-4 or less)
     assert singular_value_ratio(q) > 1e-3
     assert null_space(q).shape == (7, 1)
 
@@ -154,3 +155,17 @@ def test_q4_minus_90_is_not_an_algorithmic_singularity(random_poses):
         n = null_space(q)[:, 0]
         assert abs(n @ np.array([0, 0, 1, 0, -1, 0, 0]) / math.sqrt(2)) == pytest.approx(1.0, abs=1e-9)
         assert found.measures["augmentation"] > 0.5
+
+
+def test_augmentation_example_is_within_0_001_deg_of_an_exact_one():
+    # project onto d psi/dq . n = 0 (the nearest point on the linearised surface, iterated)
+    q = np.radians(AUGMENTATION_EXAMPLE_DEG)
+    x = q.copy()
+    h = 1e-6
+    for _ in range(30):
+        f = arm_angle_rate(x)
+        g = np.array([(arm_angle_rate(x + h * e) - arm_angle_rate(x - h * e)) / (2 * h) for e in np.eye(7)])
+        x = q - ((f + g @ (q - x)) / (g @ g)) * g
+    assert abs(arm_angle_rate(x)) < 1e-10
+    assert math.degrees(np.linalg.norm(x - q)) < 0.001
+    assert singular_value_ratio(x) > 1e-3  # and J still has full rank there

@@ -103,6 +103,7 @@ def wcp_above_shoulder() -> np.ndarray:
         dq[3] = 1e-7
         q[3] -= w * 1e-7 / (frame_placement(q + dq, "wcp")[0, 3] - w)
     assert abs(frame_placement(q, "wcp")[0, 3]) < 1e-14
+    assert within_limits(q)
     return q
 
 
@@ -110,6 +111,8 @@ def test_representation_singularity_is_a_typed_error(wcp_above_shoulder):
     q = wcp_above_shoulder
     for convention in ("abb", "seed"):
         assert representation_measure(q, convention, "z") < 1e-12
+        with pytest.raises(RepresentationSingularityError):
+            arm_angle(q, convention, "axis1")
         with pytest.raises(RepresentationSingularityError, match="undefined") as info:
             arm_angle(q, convention, "z")
         assert info.value.measure < 1e-12 and "reference direction" in info.value.reason

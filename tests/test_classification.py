@@ -241,6 +241,20 @@ def test_q2_zero_singular_poses_outside_the_seeds_category_a():
     assert abs(jacobian_minor(q, 3)) < 1e-7  # printed to 1e-6 deg
 
 
+def test_q6_zero_singular_poses_outside_the_seeds_category_b():
+    # L5 = L7 and the other six screws dependent (det J_-7 = 0, solved over q4): no case of Table 3
+    q = np.radians([30.0, -40, 50, -60, 20, 0, 30])
+    for _ in range(50):
+        h = 1e-7
+        d = (jacobian_minor(q + h * np.eye(7)[3], 7) - jacobian_minor(q - h * np.eye(7)[3], 7)) / (2 * h)
+        q[3] -= jacobian_minor(q, 7) / d
+    assert abs(jacobian_minor(q, 7)) < 1e-13 and within_limits(q)
+    result = classify(q)
+    assert result.singular and result.rank == 5 and not result.listed and result.cases == []
+    assert (5, 7) in result.circuits
+    assert all(len(c) == 6 for c in result.circuits if c != (5, 7))
+
+
 def test_b4c_and_a1c_are_farther_than_0_2_deg_from_their_cases():
     b4c, a1c = paper_example("B4c").q, paper_example("A1c").q
     # B4c: an independent projection onto det J_-7 = 0 (q6 = 0 held, so L5 = L7) gives the distance

@@ -123,3 +123,16 @@ def test_boundary_point_is_a_local_nearest_point(random_poses):
         assert cos == pytest.approx(1.0, abs=1e-6)
         assert lim.distance == pytest.approx(np.linalg.norm(step))
         assert np.sign(lim.det) == config_label(q).det
+
+
+def test_the_wrist_boundary_is_not_taken_for_the_third_one():
+    # det J_-3 vanishes on all of q6 = 0 (axes 5 and 7 coincide): that is ABB's second boundary
+    q = np.radians([30.0, 30, 30, 30, 30, 0.5, 30])
+    assert abs(jacobian_minor(q, 3)) < 0.02  # close to zero because q6 is
+    lim = kinematic_limitation(q)
+    # the old answer would be |q6| = 0.5 deg, the way to q6 = 0
+    assert abs(lim.boundary[5]) > math.radians(1) and math.degrees(lim.distance) > 10
+    assert abs(jacobian_minor(lim.boundary, 3)) < 1e-12
+    on_wrist = q.copy()
+    on_wrist[5] = 0.0
+    assert kinematic_limitation(on_wrist).distance == pytest.approx(lim.distance, abs=0.01)

@@ -79,3 +79,12 @@ def test_singular_value_ratio_does_not_depend_on_q1(random_poses):
     turned = q.copy()
     turned[0] += 1.0
     assert singular_value_ratio(turned) == pytest.approx(singular_value_ratio(q), rel=1e-10)
+
+
+def test_generic_ratio_statistics_quoted_in_the_readme(random_poses):
+    # README: median about 0.046, 5th to 95th percentile about 0.005 to 0.14 (2,000 poses)
+    ratios = np.array([singular_value_ratio(q) for q in random_poses(2000)])
+    p5, median, p95 = np.percentile(ratios, [5, 50, 95])
+    assert 0.042 < median < 0.050
+    assert 0.004 < p5 < 0.007
+    assert 0.12 < p95 < 0.15

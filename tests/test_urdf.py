@@ -119,5 +119,6 @@ def test_three_tools_agree_with_the_dh_product(random_poses, mj, ydf):
         np.testing.assert_allclose(data.oMf[wcp].homogeneous, dh[6], rtol=0, atol=1e-12)
         ydf.update_cfg(dict(zip(JOINT_NAMES, q, strict=True)))
         np.testing.assert_allclose(ydf.get_transform(TOOL_LINK, BASE_LINK), dh[7], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(ydf.get_transform(WCP_LINK, BASE_LINK), dh[6], rtol=0, atol=1e-12)
         np.testing.assert_allclose(_mujoco_pose(mj, q, TOOL_LINK), dh[7], rtol=0, atol=1e-12)
         np.testing.assert_allclose(_mujoco_pose(mj, q, WCP_LINK), dh[6], rtol=0, atol=1e-12)

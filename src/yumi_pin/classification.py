@@ -7,9 +7,10 @@ subsets of the screws) on fixed sets of axes: category A needs {1, 3} (L1 = L3),
 {2, 4, 6} with {1, 3, 5, 7}. A case holds when both of its circuits are present.
 
 Because the seed prints its examples to 0.01 deg, a pose is called singular when it lies within
-``tol_deg`` (joint-space Euclidean norm) of an exactly singular pose. :func:`classify` finds that
-nearest exactly singular pose (and, within the same tolerance, the nearest pose of rank 4), and
-classifies the pose of lowest rank it found, where the circuits are exact.
+``tol_deg`` (joint-space Euclidean norm) of an exactly singular pose. :func:`classify` finds the
+nearest exactly singular pose, the nearest pose where each nearby case of the seed holds exactly,
+and poses of rank 4 within the same tolerance; it classifies the one of lowest rank (then the most
+specific case, then the nearest), where the circuits are exact.
 
 All decisions are scale-free: screws are balanced (moments divided by their largest norm, each
 column normalised) before ranks are taken, so metres and millimetres give the same answer, and

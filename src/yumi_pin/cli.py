@@ -212,9 +212,8 @@ def _cmd_tables(args: argparse.Namespace) -> int:
         print(json.dumps([row.to_dict() for row in rows]))
         return 1 if failed else 0
     print("The seed's example poses (Tables 2-3, category C, Fig. 4), classified by yumi-pin.")
-    print(
-        f"rank, cases: at the nearest exactly singular pose within {args.tol_deg:g} deg (joint-space norm);"
-    )
+    print(f"rank, cases: at the exactly singular pose classified, within {args.tol_deg:g} deg (joint-space")
+    print("norm) of the printed one: where the seed's case holds if it does, else the nearest singular pose;")
     print("dist: joint-space distance to it (deg; for a regular pose, to the nearest singular pose found);")
     print("sv ratio: smallest / largest singular value of J at the printed pose (~0: close to singular).")
     print()
@@ -314,7 +313,7 @@ def _classification_text(result: Classification) -> list[str]:
         return lines
     kind = ", ".join(result.cases) if result.listed else "not one of the seed's cases (listed: false)"
     lines.append(f"singular, rank {result.rank}: {kind}")
-    lines.append(f"  nearest exactly singular pose, {result.distance_deg:.4f} deg away (deg):")
+    lines.append(f"  exactly singular pose classified, {result.distance_deg:.4f} deg away (deg):")
     lines.append(f"    {'  '.join(_fixed(v) for v in np.degrees(result.nearest))}")
     lines.append("  dependent joint axes there (circuits):")
     lines += [f"    {{{', '.join(map(str, r.axes))}}}: {r.text}" for r in result.relations]

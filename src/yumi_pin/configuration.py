@@ -12,6 +12,7 @@ matrix of determinant 1) nor on positive scaling of the linear rows, but Pinocch
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -78,15 +79,31 @@ def _minor3_and_gradient(q: np.ndarray) -> tuple[float, np.ndarray]:
     return float(np.linalg.det(a)), np.sum(np.linalg.det(replaced), axis=1)
 
 
+def _third_boundary(q: np.ndarray) -> tuple[float, np.ndarray]:
+    """det J_-3 / sin(q6/2) and its gradient: det J_-3 without its factor that vanishes at q6 = 0."""
+    x = q.copy()
+    if abs(math.sin(x[5] / 2)) < 1e-6:  # on the wrist boundary the quotient is 0/0: evaluate beside it
+        x[5] = math.copysign(2e-6, x[5] if x[5] != 0 else 1.0)
+    det, grad = _minor3_and_gradient(x)
+    s, ds = math.sin(x[5] / 2), math.cos(x[5] / 2) / 2
+    grad = grad / s
+    grad[5] -= det * ds / (s * s)
+    return det / s, grad
+
+
 @dataclass(frozen=True, eq=False)
 class KinematicLimitation:
     """How close a pose is to ABB's third configuration boundary, ``det J_-3 = 0``.
 
     ``det``: :func:`jacobian_minor` (joint 3); ``sv_ratio``: smallest over largest singular value
     of the same 6x6 matrix; ``distance``: joint-space distance (rad, Euclidean over the seven
-    joints) to ``boundary``, the nearest pose with ``det J_-3 = 0`` found by projecting ``q`` onto
-    that surface (a local nearest point: the step from ``q`` is normal to the surface there), or
-    NaN with ``boundary`` None if the projection did not converge.
+    joints) to ``boundary``, the nearest pose on the third boundary found by projecting ``q`` onto
+    it (a local nearest point: the step from ``q`` is normal to the surface there), or NaN with
+    ``boundary`` None if the projection did not converge.
+
+    The surface ``det J_-3 = 0`` also contains the whole wrist boundary q6 = 0 (axes 5 and 7
+    coincide there, so two columns of J_-3 are equal). That is the second boundary, not this one,
+    so the projection is onto the zeros of ``det J_-3 / sin(q6 / 2)``, which leaves it out.
     """
 
     det: float
@@ -95,7 +112,7 @@ class KinematicLimitation:
     boundary: np.ndarray | None
 
 
-def kinematic_limitation(q: ArrayLike, max_iter: int = 200) -> KinematicLimitation:
+def kinematic_limitation(q: ArrayLike, max_iter: int = 400) -> KinematicLimitation:
     """The "kinematic limitation" measures of ``q`` (radians); see :class:`KinematicLimitation`.
 
     The seed's Fig. 4 pose, which RobotStudio reports as a kinematic limitation, is about 1 deg
@@ -106,7 +123,7 @@ def kinematic_limitation(q: ArrayLike, max_iter: int = 200) -> KinematicLimitati
     sv = np.linalg.svd(np.delete(_screw_columns(q), 2, axis=1), compute_uv=False)
     x, boundary = q.copy(), None
     for it in range(max_iter):
-        f, g = _minor3_and_gradient(x)
+        f, g = _third_boundary(x)
         gg = float(g @ g)
         if gg == 0.0:
             break
@@ -114,7 +131,8 @@ def kinematic_limitation(q: ArrayLike, max_iter: int = 200) -> KinematicLimitati
         # because the full step can cycle where the surface curves more than 1/distance.
         step = q - ((f + g @ (q - x)) / gg) * g - x
         x = x + (1.0 if it < 10 else 0.5) * step
-        if np.linalg.norm(step) < 1e-13:
+        size = float(np.linalg.norm(step))
+        if size < 1e-11 or (size < 1e-6 and abs(f) < 1e-12):  # the second: at the rounding floor of f
             boundary = x
             break
     if boundary is not None and abs(_minor3_and_gradient(boundary)[0]) > 1e-12:

@@ -18,8 +18,9 @@ class TableRow:
     ``sv_ratio``: smallest over largest singular value of J at the printed pose (screws about the
     base origin, linear rows divided by the forearm length f). ``rank``, ``cases``,
     ``distance_deg``: :func:`yumi_pin.classify` of the printed pose (the rank and cases at the
-    nearest exactly singular pose, and the joint-space distance to it). ``agrees``: the seed's case
-    is among ``cases`` and the ranks match (for Fig. 4: the pose is not singular).
+    exactly singular pose classified, and the joint-space distance to it). ``agrees``: the seed's
+    case is among ``cases`` and the ranks match (for Fig. 4: the pose is not singular); the seed
+    gives no distance or ratio to compare.
     """
 
     case: str
