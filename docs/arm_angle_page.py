@@ -115,7 +115,7 @@ def singularity_table() -> str:
     ]
     lines = [
         "| pose | reported | abs(q2) (deg) | abs(q6) (deg) | abs(dpsi/dq . n) | representation sine | "
-        "label | to det J_-3 = 0 (deg) |",
+        "label | to the third boundary (deg) |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for name, q_deg in poses:
@@ -137,7 +137,7 @@ IK_SOLUTIONS = [_joints(r) for r in _rows("ik_solutions.csv")]
 
 def ik_table() -> str:
     lines = [
-        "| q1..q7 (deg) | within limits | abb, z (deg) | label (q2, q6, det J_-3) | to det J_-3 = 0 (deg) |",
+        "| q1..q7 (deg) | within limits | abb, z (deg) | label (q2, q6, det J_-3) | to 3rd boundary (deg) |",
         "|---|---|---|---|---|",
     ]
     for q_deg in IK_SOLUTIONS:
@@ -168,7 +168,7 @@ def fig4_table() -> str:
     """Following the self-motion from Fig. 4 to raise the arm angle: it stops at an extremum."""
     q = yumi_pin.paper_example("Fig4").q
     head = "| arm angle turned (deg) | d psi/dq . n (rad/rad) | joint 3 in n | det J_-3 |"
-    lines = [head + " to det J_-3 = 0 (deg) |", "|---|---|---|---|---|"]
+    lines = [head + " to the third boundary (deg) |", "|---|---|---|---|---|"]
     for turned in (0.0, 0.1, 0.15, 0.156):
         x = yumi_pin.move_arm_angle(q, math.radians(turned), max_step=math.radians(0.01)) if turned else q
         boundary = _deg(math.degrees(yumi_pin.kinematic_limitation(x).distance), 3)

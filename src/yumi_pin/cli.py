@@ -189,7 +189,7 @@ def _cmd_arm_angle(args: argparse.Namespace) -> int:
     )
     print(f"configuration (sign q2, sign q6, sign det J_-3): {label}")
     far = "n/a" if distance is None else f"{distance:.3f} deg"
-    print(f"distance to det J_-3 = 0 (ABB's 'kinematic limitation'): {far}")
+    print(f"distance to the third boundary, det J_-3 = 0 (ABB's 'kinematic limitation'): {far}")
     return 0
 
 
