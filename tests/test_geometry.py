@@ -16,6 +16,7 @@ from yumi_pin.geometry import (
     DIMENSIONS,
     JOINTS,
     SEED_TO_ABB_AXIS,
+    cross3,
     dh_frames,
     dh_head,
     dh_tail,
@@ -129,3 +130,9 @@ def test_no_other_module_restates_a_dimension_or_limit():
             if re.search(pattern, text):
                 offenders.append(f"{path.name}: {pattern}")
     assert not offenders, offenders
+
+
+def test_cross3_is_numpys_cross(rng):
+    a, b = rng.normal(size=(5, 7, 3)), rng.normal(size=(7, 3))
+    np.testing.assert_allclose(cross3(a, b), np.cross(a, b), atol=1e-15)
+    np.testing.assert_allclose(cross3(a[0, 0], b[0]), np.cross(a[0, 0], b[0]), atol=1e-15)

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from yumi_pin.geometry import DH_TABLE
+from yumi_pin.geometry import DH_TABLE, cross3
 from yumi_pin.model import as_joint_vector, frames, jacobian
 
 __all__ = [
@@ -104,11 +104,6 @@ def reference_direction(reference: str | ArrayLike) -> np.ndarray:
     return v / norm
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    # numpy's cross costs ~20 us for two 3-vectors; the arm angle takes several per call
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
-
-
 def _check_convention(convention: str) -> None:
     if convention not in CONVENTIONS:
         raise ValueError(f"unknown arm-angle convention {convention!r}; use 'abb' or 'seed'")
@@ -146,7 +141,7 @@ def arm_angle_geometry(q: ArrayLike, reference: str | ArrayLike = "z") -> ArmAng
     # joint axis i is z of F(i-1); S is on axis 1, at height d_1 above the F0 origin
     s = dh[0][:3, 3] + DH_TABLE[0].d * dh[0][:3, 2]
     w, h4 = dh[6][:3, 3], dh[3][:3, 2]
-    m = _cross(e_r, w - s)
+    m = cross3(e_r, w - s)
     norm = np.linalg.norm(m)
     return ArmAngleGeometry(
         shoulder=s,
@@ -161,10 +156,10 @@ def arm_angle_geometry(q: ArrayLike, reference: str | ArrayLike = "z") -> ArmAng
 
 def _measure(g: ArmAngleGeometry, convention: str) -> tuple[float, str]:
     e = g.e_sw
-    plane = float(np.linalg.norm(_cross(e, g.reference)))
+    plane = float(np.linalg.norm(cross3(e, g.reference)))
     if convention == "seed":
         return plane, "the line from the shoulder to the WCP is parallel to the reference direction"
-    elbow = float(np.linalg.norm(_cross(e, g.h4)))
+    elbow = float(np.linalg.norm(cross3(e, g.h4)))
     if elbow < plane:
         return elbow, "joint axis 4 is parallel to the line from the shoulder to the WCP"
     return plane, "the line from the shoulder to the WCP is parallel to the reference direction"
@@ -198,7 +193,7 @@ def _seed_parts(g: ArmAngleGeometry, reference: str | ArrayLike) -> tuple[np.nda
     # The seed's Eq. (15) uses the WCP's position vector w; S lies on axis 1, so for any other
     # reference the plane through S and W gives the same normal when e_r is axis 1.
     base = g.wcp if isinstance(reference, str) and reference == "axis1" else g.wcp - g.shoulder
-    m = _cross(g.reference, base)
+    m = cross3(g.reference, base)
     return m, base
 
 
@@ -212,11 +207,11 @@ def arm_angle(q: ArrayLike, convention: str = "abb", reference: str | ArrayLike 
     g = _checked(q, convention, reference)
     if convention == "abb":
         e = g.e_sw
-        c = _cross(e, g.reference)
-        return float(np.arctan2(-_cross(e, c) @ g.h4, -c @ g.h4))
+        c = cross3(e, g.reference)
+        return float(np.arctan2(-cross3(e, c) @ g.h4, -c @ g.h4))
     m, _ = _seed_parts(g, reference)
     n = m / np.linalg.norm(m)
-    return float(np.arctan2(np.sign(g.h4 @ g.reference) * np.linalg.norm(_cross(n, g.h4)), n @ g.h4))
+    return float(np.arctan2(np.sign(g.h4 @ g.reference) * np.linalg.norm(cross3(n, g.h4)), n @ g.h4))
 
 
 def _rates(g: ArmAngleGeometry) -> tuple[np.ndarray, np.ndarray]:
@@ -224,9 +219,9 @@ def _rates(g: ArmAngleGeometry) -> tuple[np.ndarray, np.ndarray]:
     dw = np.zeros((3, 7))
     dh = np.zeros((3, 7))
     for i in range(6):
-        dw[:, i] = _cross(g.axes[i], g.wcp - g.points[i])
+        dw[:, i] = cross3(g.axes[i], g.wcp - g.points[i])
     for i in range(3):
-        dh[:, i] = _cross(g.axes[i], g.h4)
+        dh[:, i] = cross3(g.axes[i], g.h4)
     return dw, dh
 
 
@@ -245,9 +240,9 @@ def arm_angle_jacobian(q: ArrayLike, convention: str = "abb", reference: str | A
         e = u / r
         de = (dw - np.outer(e, e @ dw)) / r
         e_r, h4 = g.reference, g.h4
-        x = -_cross(e, e_r) @ h4
+        x = -cross3(e, e_r) @ h4
         y = e_r @ h4 - (e @ e_r) * (e @ h4)
-        dx = -(np.cross(de.T, e_r) @ h4) - _cross(e, e_r) @ dh
+        dx = -(cross3(de.T, e_r) @ h4) - cross3(e, e_r) @ dh
         dy = e_r @ dh - (e_r @ de) * (e @ h4) - (e @ e_r) * (h4 @ de + e @ dh)
         return ((x * dy - y * dx) / (x * x + y * y)).reshape(1, 7)
     m, _ = _seed_parts(g, reference)
@@ -261,7 +256,7 @@ def arm_angle_jacobian(q: ArrayLike, convention: str = "abb", reference: str | A
             "the seed's arm angle is not differentiable here: joint axis 4 is perpendicular to the "
             "reference direction (h4 . e_r = 0), where the sign factor of Eq. (14) flips"
         )
-    dm = np.cross(g.reference, dw.T).T  # e_r x dW (S is fixed)
+    dm = cross3(g.reference, dw.T).T  # e_r x dW (S is fixed)
     dn = (dm - np.outer(n, n @ dm)) / mn
     dc = g.h4 @ dn + n @ dh
     return (-s * dc / sine).reshape(1, 7)

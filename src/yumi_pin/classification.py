@@ -193,24 +193,25 @@ def nearest_singular(q: ArrayLike, corank: int = 1, max_iter: int = 200) -> Near
     """The nearest pose (locally, joint-space norm) to ``q`` where J has rank ``6 - corank`` or less.
 
     Solves ``J(x)^T W = 0`` with ``W`` 6 x corank orthonormal (the lost wrenches), minimising
-    ``|x - q|``: Newton steps on the linearised constraints, each the one nearest to ``q``, halved
-    after the first 15 (a full step can cycle where the singular set curves). q1 and q7 do not move.
+    ``|x - q|``: Newton steps on the linearised constraints, each the one nearest to ``q``, capped
+    and halved when they stop shrinking (a full step can cycle where the singular set curves). q1 and
+    q7 do not move.
     """
     q = as_joint_vector(q)
     if corank not in (1, 2):
         raise ValueError(f"corank must be 1 or 2, got {corank}")
     _, _, vt_u = np.linalg.svd(dimensionless_jacobian(q, angular_first=True).T)
     w = vt_u[-corank:].T.copy()  # left singular vectors of the smallest singular values
-    x = q.copy()
+    x, previous = q.copy(), math.inf
     n_w = 6 * corank
     for it in range(max_iter):
         f, a = _equations(x, w)
         target = np.concatenate([q - x, np.zeros(n_w)])
         lam = np.linalg.lstsq(a @ a.T, a @ target + f, rcond=None)[0]
-        step = _limited(target - a.T @ lam, it)
+        step, previous = _limited(target - a.T @ lam, previous)
         x = x + step[:NQ]
         w = w + step[NQ:].reshape(corank, 6).T
-        if np.linalg.norm(step) < 1e-12 and np.linalg.norm(f) < 1e-13:
+        if previous < _CONVERGED and np.linalg.norm(f) < 1e-13:
             f, _ = _equations(x, w)
             return NearestSingular(x, q, corank, True, float(np.linalg.norm(f)), it + 1)
     f, _ = _equations(x, w)
@@ -218,15 +219,20 @@ def nearest_singular(q: ArrayLike, corank: int = 1, max_iter: int = 200) -> Near
 
 
 _MAX_STEP = 0.05  # rad of joint motion per Newton step: keeps the solve near q, so it finds the nearest pose
+# On the singular set (the equations hold to rounding), stop once a step would move the pose by less
+# than this (rad): the distance is then right to about as much. Far from q the last digits come
+# slowly (the iteration converges linearly, at a rate that grows with the distance).
+_CONVERGED = 1e-7
 
 
-def _limited(step: np.ndarray, iteration: int) -> np.ndarray:
-    """A Newton step, at most _MAX_STEP in joint space, halved after the first 15 (a full step can cycle
-    where the singular set curves more than 1/distance)."""
+def _limited(step: np.ndarray, previous: float) -> tuple[np.ndarray, float]:
+    """A Newton step capped at _MAX_STEP in joint space, and halved when the raw step did not shrink
+    (a full step can cycle where the singular set curves more than 1/distance). Returns the step to
+    take and the raw step size, to pass as ``previous`` next time."""
     size = float(np.linalg.norm(step[:NQ]))
     if size > _MAX_STEP:
         step = step * (_MAX_STEP / size)
-    return step if iteration < 15 else 0.5 * step
+    return (0.5 * step if size > 0.9 * previous else step), size
 
 
 def _circuit_equations(x: np.ndarray, sets: list[tuple[int, ...]], lams: list[np.ndarray]):
@@ -260,18 +266,18 @@ def nearest_with_circuits(q: ArrayLike, sets: list[tuple[int, ...]], max_iter: i
     q = as_joint_vector(q)
     s = dimensionless_jacobian(q, angular_first=True)
     lams = [np.linalg.svd(s[:, [i - 1 for i in c]])[2][-1] for c in sets]
-    x = q.copy()
+    x, previous = q.copy(), math.inf
     for it in range(max_iter):
         f, a = _circuit_equations(x, sets, lams)
         target = np.concatenate([q - x, np.zeros(a.shape[1] - NQ)])
         lam = np.linalg.lstsq(a @ a.T, a @ target + f, rcond=None)[0]
-        step = _limited(target - a.T @ lam, it)
+        step, previous = _limited(target - a.T @ lam, previous)
         x = x + step[:NQ]
         offset = NQ
         for k, c in enumerate(sets):
             lams[k] = lams[k] + step[offset : offset + len(c)]
             offset += len(c)
-        if np.linalg.norm(step) < 1e-12 and np.linalg.norm(f) < 1e-12:
+        if previous < _CONVERGED and np.linalg.norm(f) < 1e-12:
             f, _ = _circuit_equations(x, sets, lams)
             return NearestSingular(x, q, len(sets), True, float(np.linalg.norm(f)), it + 1)
     f, _ = _circuit_equations(x, sets, lams)

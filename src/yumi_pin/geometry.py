@@ -42,6 +42,7 @@ __all__ = [
     "DHRow",
     "Dimensions",
     "Joint",
+    "cross3",
     "dh_frames",
     "dh_head",
     "dh_tail",
@@ -219,3 +220,15 @@ def dh_frames(q: ArrayLike) -> np.ndarray:
     for i, row in enumerate(DH_TABLE):
         out[i + 1] = out[i] @ dh_transform(row, float(q[i]))
     return out
+
+
+def cross3(a: ArrayLike, b: ArrayLike) -> np.ndarray:
+    """``numpy.cross`` for arrays whose last axis has length 3 (broadcast), without its overhead.
+
+    numpy's version costs ~20 us a call even for two 3-vectors; the arm angle and the screw
+    derivatives take many per pose.
+    """
+    a, b = np.asarray(a), np.asarray(b)
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)

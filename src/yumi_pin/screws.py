@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from yumi_pin.geometry import CHARACTERISTIC_LENGTH, DIMENSIONS
+from yumi_pin.geometry import CHARACTERISTIC_LENGTH, DIMENSIONS, cross3
 from yumi_pin.model import as_joint_vector, frame_placement, jacobian, joint_placements
 
 __all__ = [
@@ -143,6 +143,6 @@ def screw_derivatives(q: ArrayLike, length: float = CHARACTERISTIC_LENGTH) -> np
     s = dimensionless_jacobian(q, length, angular_first=True)
     w, v = s[:3].T, s[3:].T
     wk, vk, wi, vi = w[:, None], v[:, None], w[None, :], v[None, :]
-    bracket = np.concatenate([np.cross(wk, wi), np.cross(wk, vi) + np.cross(vk, wi)], axis=2)
+    bracket = np.concatenate([cross3(wk, wi), cross3(wk, vi) + cross3(vk, wi)], axis=2)
     later = np.arange(7)[None, :] > np.arange(7)[:, None]
     return bracket * later[:, :, None]
