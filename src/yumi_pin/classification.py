@@ -29,6 +29,7 @@ from numpy.typing import ArrayLike
 from yumi_pin.geometry import CHARACTERISTIC_LENGTH, NQ
 from yumi_pin.lines import LineRelation, describe
 from yumi_pin.model import as_joint_vector
+from yumi_pin.projection import Projection, project
 from yumi_pin.screws import Line, dimensionless_jacobian, joint_axes, screw_derivatives
 
 __all__ = [
@@ -37,7 +38,6 @@ __all__ = [
     "RANK_RTOL",
     "TOL_DEG",
     "Classification",
-    "NearestSingular",
     "Wrench",
     "balanced_screws",
     "cases_of",
@@ -151,23 +151,6 @@ def cases_of(found: list[tuple[int, ...]]) -> list[str]:
     return [name for name, (first, second) in CASES.items() if first in have and second in have]
 
 
-@dataclass(frozen=True, eq=False)
-class NearestSingular:
-    """A pose of rank at most ``6 - corank`` found nearest to ``start`` (radians), its distance (rad,
-    joint-space norm), whether the solve converged, and the residual of its equations."""
-
-    q: np.ndarray
-    start: np.ndarray
-    corank: int
-    converged: bool
-    residual: float
-    iterations: int
-
-    @property
-    def distance(self) -> float:
-        return float(np.linalg.norm(self.q - self.start))
-
-
 def _equations(x: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """F(x, W) = [J^T W; upper(W^T W - I)] and its Jacobian over (x, vec W), J dimensionless."""
     s = dimensionless_jacobian(x, angular_first=True)
@@ -189,50 +172,22 @@ def _equations(x: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(rows_f), np.vstack(rows_a)
 
 
-def nearest_singular(q: ArrayLike, corank: int = 1, max_iter: int = 200) -> NearestSingular:
+def nearest_singular(q: ArrayLike, corank: int = 1, max_iter: int = 200) -> Projection:
     """The nearest pose (locally, joint-space norm) to ``q`` where J has rank ``6 - corank`` or less.
 
     Solves ``J(x)^T W = 0`` with ``W`` 6 x corank orthonormal (the lost wrenches), minimising
-    ``|x - q|``: Newton steps on the linearised constraints, each the one nearest to ``q``, capped
-    and halved when they stop shrinking (a full step can cycle where the singular set curves). q1 and
-    q7 do not move.
+    ``|x - q|`` (:func:`yumi_pin.projection.project`). q1 and q7 do not move.
     """
     q = as_joint_vector(q)
     if corank not in (1, 2):
         raise ValueError(f"corank must be 1 or 2, got {corank}")
     _, _, vt_u = np.linalg.svd(dimensionless_jacobian(q, angular_first=True).T)
-    w = vt_u[-corank:].T.copy()  # left singular vectors of the smallest singular values
-    x, previous = q.copy(), math.inf
-    n_w = 6 * corank
-    for it in range(max_iter):
-        f, a = _equations(x, w)
-        target = np.concatenate([q - x, np.zeros(n_w)])
-        lam = np.linalg.lstsq(a @ a.T, a @ target + f, rcond=None)[0]
-        step, previous = _limited(target - a.T @ lam, previous)
-        x = x + step[:NQ]
-        w = w + step[NQ:].reshape(corank, 6).T
-        if previous < _CONVERGED and np.linalg.norm(f) < 1e-13:
-            f, _ = _equations(x, w)
-            return NearestSingular(x, q, corank, True, float(np.linalg.norm(f)), it + 1)
-    f, _ = _equations(x, w)
-    return NearestSingular(x, q, corank, False, float(np.linalg.norm(f)), max_iter)
+    w0 = vt_u[-corank:]  # left singular vectors of the smallest singular values, one per row
 
+    def equations(x: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return _equations(x, u.reshape(corank, 6).T)
 
-_MAX_STEP = 0.05  # rad of joint motion per Newton step: keeps the solve near q, so it finds the nearest pose
-# On the singular set (the equations hold to rounding), stop once a step would move the pose by less
-# than this (rad): the distance is then right to about as much. Far from q the last digits come
-# slowly (the iteration converges linearly, at a rate that grows with the distance).
-_CONVERGED = 1e-7
-
-
-def _limited(step: np.ndarray, previous: float) -> tuple[np.ndarray, float]:
-    """A Newton step capped at _MAX_STEP in joint space, and halved when the raw step did not shrink
-    (a full step can cycle where the singular set curves more than 1/distance). Returns the step to
-    take and the raw step size, to pass as ``previous`` next time."""
-    size = float(np.linalg.norm(step[:NQ]))
-    if size > _MAX_STEP:
-        step = step * (_MAX_STEP / size)
-    return (0.5 * step if size > 0.9 * previous else step), size
+    return project(q, equations, w0.ravel(), f_tol=1e-13, max_iter=max_iter)
 
 
 def _circuit_equations(x: np.ndarray, sets: list[tuple[int, ...]], lams: list[np.ndarray]):
@@ -257,31 +212,21 @@ def _circuit_equations(x: np.ndarray, sets: list[tuple[int, ...]], lams: list[np
     return np.concatenate(rows_f), np.vstack(rows_a)
 
 
-def nearest_with_circuits(q: ArrayLike, sets: list[tuple[int, ...]], max_iter: int = 200) -> NearestSingular:
+def nearest_with_circuits(q: ArrayLike, sets: list[tuple[int, ...]], max_iter: int = 200) -> Projection:
     """The nearest pose to ``q`` (locally) where the joint screws of each set in ``sets`` are dependent.
 
     Like :func:`nearest_singular`, with the unknown combination coefficients of each set instead of
-    the lost wrenches. ``corank`` of the result is the number of sets.
+    the lost wrenches.
     """
     q = as_joint_vector(q)
     s = dimensionless_jacobian(q, angular_first=True)
     lams = [np.linalg.svd(s[:, [i - 1 for i in c]])[2][-1] for c in sets]
-    x, previous = q.copy(), math.inf
-    for it in range(max_iter):
-        f, a = _circuit_equations(x, sets, lams)
-        target = np.concatenate([q - x, np.zeros(a.shape[1] - NQ)])
-        lam = np.linalg.lstsq(a @ a.T, a @ target + f, rcond=None)[0]
-        step, previous = _limited(target - a.T @ lam, previous)
-        x = x + step[:NQ]
-        offset = NQ
-        for k, c in enumerate(sets):
-            lams[k] = lams[k] + step[offset : offset + len(c)]
-            offset += len(c)
-        if previous < _CONVERGED and np.linalg.norm(f) < 1e-12:
-            f, _ = _circuit_equations(x, sets, lams)
-            return NearestSingular(x, q, len(sets), True, float(np.linalg.norm(f)), it + 1)
-    f, _ = _circuit_equations(x, sets, lams)
-    return NearestSingular(x, q, len(sets), False, float(np.linalg.norm(f)), max_iter)
+    splits = np.cumsum([len(c) for c in sets])[:-1]
+
+    def equations(x: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return _circuit_equations(x, sets, np.split(u, splits))
+
+    return project(q, equations, np.concatenate(lams), f_tol=1e-12, max_iter=max_iter)
 
 
 @dataclass(frozen=True, eq=False)
@@ -453,10 +398,10 @@ def classify(q: ArrayLike, tol_deg: float = TOL_DEG) -> Classification:
         )
     balanced = balanced_screws(dimensionless_jacobian(q, angular_first=True))
     # (pose, rank, circuits there, specificity): the seed's cases first, the most specific first
-    candidates: list[tuple[NearestSingular, int, list[tuple[int, ...]], int]] = []
+    candidates: list[tuple[Projection, int, list[tuple[int, ...]], int]] = []
     case_distances: dict[str, float] = {}
 
-    def consider(sol: NearestSingular, sets: list[tuple[int, ...]] | None) -> list[str]:
+    def consider(sol: Projection, sets: list[tuple[int, ...]] | None) -> list[str]:
         if not (sol.converged and sol.distance <= tol):
             return []
         screws = dimensionless_jacobian(sol.q, angular_first=True)

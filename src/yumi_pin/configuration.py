@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.geometry import NQ
 from yumi_pin.model import as_joint_vector
+from yumi_pin.projection import project
 from yumi_pin.screws import dimensionless_jacobian, screw_derivatives
 
 __all__ = [
@@ -121,20 +122,13 @@ def kinematic_limitation(q: ArrayLike, max_iter: int = 400) -> KinematicLimitati
     q = as_joint_vector(q)
     det, _ = _minor3_and_gradient(q)
     sv = np.linalg.svd(np.delete(_screw_columns(q), 2, axis=1), compute_uv=False)
-    x, boundary = q.copy(), None
-    for it in range(max_iter):
+
+    def equations(x: np.ndarray, _: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         f, g = _third_boundary(x)
-        gg = float(g @ g)
-        if gg == 0.0:
-            break
-        # The nearest point to q on the surface linearised at x; half steps after the first ten,
-        # because the full step can cycle where the surface curves more than 1/distance.
-        step = q - ((f + g @ (q - x)) / gg) * g - x
-        x = x + (1.0 if it < 10 else 0.5) * step
-        size = float(np.linalg.norm(step))
-        if size < 1e-11 or (size < 1e-6 and abs(f) < 1e-12):  # the second: at the rounding floor of f
-            boundary = x
-            break
+        return np.array([f]), g[None, :]
+
+    sol = project(q, equations, f_tol=1e-12, step_tol=1e-9, max_iter=max_iter)
+    boundary = sol.q if sol.converged else None
     if boundary is not None and abs(_minor3_and_gradient(boundary)[0]) > 1e-12:
         boundary = None
     distance = float(np.linalg.norm(boundary - q)) if boundary is not None else float("nan")
