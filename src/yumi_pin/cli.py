@@ -345,11 +345,11 @@ def _cmd_classify(args: argparse.Namespace) -> int:
     if args.file is None:
         print("\n".join(_classification_text(results[0][1])))
         return 0
-    print(f"{'pose':<10} {'singular':<8} {'rank':>4} {'cases':<26} {'dist (deg)':>10}")
+    print(f"{'pose':<10} {'singular':<8} {'rank':>4} {'cases':<36} {'dist (deg)':>10}")
     for label, r in results:
         cases = ", ".join(r.cases) if r.listed else ("unlisted" if r.singular else "-")
         dist = "-" if r.distance_deg is None else f"{r.distance_deg:.4f}"
-        print(f"{label:<10} {'yes' if r.singular else 'no':<8} {r.rank:>4} {cases:<26} {dist:>10}")
+        print(f"{label:<10} {'yes' if r.singular else 'no':<8} {r.rank:>4} {cases:<36} {dist:>10}")
     return 0
 
 
