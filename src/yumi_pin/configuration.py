@@ -45,10 +45,6 @@ class ConfigLabel(NamedTuple):
         return f"({sym[self.q2]}, {sym[self.q6]}, {sym[self.det]})"
 
 
-def _screw_columns(q: ArrayLike) -> np.ndarray:
-    return dimensionless_jacobian(q, angular_first=True)
-
-
 def jacobian_minor(q: ArrayLike, joint: int = 3) -> float:
     """``det J_-joint``: the determinant of the Jacobian without column ``joint`` (1..7).
 
@@ -57,7 +53,7 @@ def jacobian_minor(q: ArrayLike, joint: int = 3) -> float:
     """
     if joint not in range(1, NQ + 1):
         raise ValueError(f"joint must be 1..{NQ}, got {joint}")
-    return float(np.linalg.det(np.delete(_screw_columns(q), joint - 1, axis=1)))
+    return float(np.linalg.det(np.delete(dimensionless_jacobian(q, angular_first=True), joint - 1, axis=1)))
 
 
 def config_label(q: ArrayLike) -> ConfigLabel:
@@ -71,7 +67,7 @@ _KEEP = np.array([0, 1, 3, 4, 5, 6])  # the columns of J_-3
 
 def _minor3_and_gradient(q: np.ndarray) -> tuple[float, np.ndarray]:
     """det J_-3 and its gradient over q (Jacobi's formula on the screw derivatives)."""
-    a = _screw_columns(q)[:, _KEEP]
+    a = dimensionless_jacobian(q, angular_first=True)[:, _KEEP]
     d = screw_derivatives(q)
     # d det / d q_k = sum_j det(a with column j replaced by d a_j / d q_k)
     replaced = np.broadcast_to(a, (7, 6, 6, 6)).copy()
@@ -121,7 +117,7 @@ def kinematic_limitation(q: ArrayLike, max_iter: int = 400) -> KinematicLimitati
     """
     q = as_joint_vector(q)
     det, _ = _minor3_and_gradient(q)
-    sv = np.linalg.svd(np.delete(_screw_columns(q), 2, axis=1), compute_uv=False)
+    sv = np.linalg.svd(np.delete(dimensionless_jacobian(q, angular_first=True), 2, axis=1), compute_uv=False)
 
     def equations(x: np.ndarray, _: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         f, g = _third_boundary(x)
