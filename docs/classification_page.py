@@ -15,16 +15,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pages  # docs/pages.py, beside this script
 
 from yumi_pin.cli import main as cli
+from yumi_pin.examples import UNLISTED_SINGULAR_DEG
 
 HERE = Path(__file__).resolve().parent
 PAGE = HERE / "classification.md"
 README = HERE.parent / "README.md"
 
-#: A pose with q2 = 0 (L1 = L3) that is exactly singular, within the joint limits, and in none of the
-#: seed's cases: found by solving det J_-3 = 0 over q4 with the other joints drawn at random.
-Q2_ZERO_UNLISTED = ("30", "0", "41.074771", "-68.834244", "6.606213", "61.802507", "30")
-#: yumi-facts.md section 5: exactly singular with q2 and q6 far from zero.
-FACTS_UNLISTED = ("17.19", "-21.555996", "38.482919", "-71.083394", "-44.610071", "-32.044004", "28.65")
+#: The unlisted singular poses of ``yumi_pin.examples``, as command-line words.
+Q2_ZERO_UNLISTED, FACTS_UNLISTED = (
+    tuple(f"{v:.10g}" for v in UNLISTED_SINGULAR_DEG[name]) for name in ("q2_zero", "generic")
+)
 
 
 def _run(*argv: str) -> str:

@@ -19,9 +19,10 @@ from yumi_pin import (
     within_limits,
 )
 from yumi_pin.classification import CASE_KINDS, balanced_screws, circuits, screw_rank
+from yumi_pin.examples import UNLISTED_SINGULAR_DEG
 
 SINGULAR = [ex for ex in paper_examples() if ex.singular]
-UNLISTED_DEG = (17.19, -21.555996, 38.482919, -71.083394, -44.610071, -32.044004, 28.65)  # facts, section 5
+UNLISTED_DEG = UNLISTED_SINGULAR_DEG["generic"]  # facts, section 5
 
 
 @pytest.mark.parametrize("ex", SINGULAR, ids=lambda ex: ex.case)
@@ -232,7 +233,7 @@ def test_tolerance_decides():
 
 def test_q2_zero_singular_poses_outside_the_seeds_category_a():
     # L1 = L3 and det J_-3 = 0 (solved over q4), within the joint limits: no case of Table 2 holds
-    q = np.radians([30, 0, 41.074771, -68.834244, 6.606213, 61.802507, 30])
+    q = np.radians(UNLISTED_SINGULAR_DEG["q2_zero"])
     assert within_limits(q)
     result = classify(q)
     assert result.singular and result.rank == 5 and not result.listed and result.cases == []

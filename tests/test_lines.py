@@ -47,6 +47,39 @@ def test_four_lines():
     assert describe((2, 3, 4, 7), rulings).kind == "belong to a regulus"
 
 
+def meets(a: Line, b: Line) -> float:
+    """The reciprocal product of two lines: zero when they meet (or are parallel)."""
+    return float(a.direction @ b.moment + b.direction @ a.moment)
+
+
+def test_regulus_transversals_meet_all_four_lines():
+    rulings = [line([-np.sin(t), np.cos(t), 1], [np.cos(t), np.sin(t), 0]) for t in (0.0, 1.0, 2.0, 4.0)]
+    rel = describe((2, 3, 4, 7), rulings)
+    assert sorted(rel.lines) == ["T1", "T2", "T3"]
+    for t in rel.lines.values():
+        assert all(abs(meets(t, ln)) < 1e-9 for ln in rulings)
+        # the opposite regulus of x^2 + y^2 - z^2 = 1: every point of a transversal is on it
+        for s in (-2.0, 0.5, 3.0):
+            x, y, z = t.point + s * t.direction
+            assert x * x + y * y - z * z == pytest.approx(1, abs=1e-9)
+    points = np.array([t.point for t in rel.lines.values()])
+    assert np.min(np.linalg.norm(points[1:] - points[:-1], axis=1)) > 0.1  # three different lines
+
+
+@pytest.mark.parametrize("case", ["A3b", "B3b", "B3c"])
+def test_the_seeds_reguli_come_with_transversals(case):
+    from yumi_pin import classify, joint_axes, paper_example
+
+    c = classify(paper_example(case).q)
+    reguli = [r for r in c.relations if r.kind == "belong to a regulus"]
+    axes = joint_axes(c.nearest)
+    assert reguli
+    for rel in reguli:
+        assert len(rel.lines) == 3
+        for t in rel.lines.values():
+            assert all(abs(meets(t, axes[i - 1])) < 1e-6 for i in rel.axes)  # metres; exact pose
+
+
 def test_five_lines_meet_two_lines():
     la, lb = line([0, 0, 1], [0, 0, 0]), line([1, 0, 0], [0, 1, 2])  # skew: 1 apart along y
     rng = np.random.default_rng(3)

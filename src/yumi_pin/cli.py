@@ -13,6 +13,7 @@ import json
 import math
 import re
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -24,6 +25,7 @@ from yumi_pin.algorithmic import algorithmic_singularities
 from yumi_pin.arm_angles import CONVENTIONS, REFERENCES, RepresentationSingularityError, arm_angle
 from yumi_pin.classification import TOL_DEG, Classification, classify
 from yumi_pin.configuration import config_label, kinematic_limitation
+from yumi_pin.examples import paper_examples
 from yumi_pin.geometry import JOINTS, NQ
 from yumi_pin.model import as_joint_vector, fk, matrix_to_rpy, within_limits
 from yumi_pin.tables import tables
@@ -353,6 +355,80 @@ def _cmd_classify(args: argparse.Namespace) -> int:
     return 0
 
 
+def _scene_for(args: argparse.Namespace):
+    """The scene ``show`` draws: a case or figure name, or --deg joint values."""
+    from yumi_pin import viz  # loads meshcat: only for the commands that draw
+
+    conventions = {"none": (), "both": CONVENTIONS}.get(args.arm_angle, (args.arm_angle,))
+    reference = _parse_reference(args.reference)
+    if args.name is not None and args.deg is not None:
+        raise UsageError("give a case (e.g. A2a, C, Fig4) or --deg Q1..Q7, not both")
+    if args.name is None and args.deg is None:
+        raise UsageError("say what to show: a case (e.g. A2a, C, Fig4), a figure (e.g. fig3) or --deg Q1..Q7")
+    try:
+        if args.deg is not None:
+            return viz.pose_scene(_parse_pose(args.deg, radians=False), args.tol_deg, conventions, reference)
+        name = args.name.lower()
+        if name in viz.FIGURES and not conventions:
+            return viz.figure(name)
+        if name in viz.FIGURES:
+            raise UsageError(f"{args.name} is a gallery figure; --arm-angle goes with a case or --deg")
+        cases = [e.case for e in paper_examples()]
+        if name not in {c.lower() for c in cases}:
+            raise UsageError(
+                f"unknown case {args.name!r}: expected one of {', '.join(cases)} "
+                f"(or a gallery figure: {', '.join(viz.FIGURES)})"
+            )
+        return viz.case_scene(name, args.tol_deg, conventions, reference)
+    except RepresentationSingularityError as exc:
+        raise UsageError(f"cannot draw the arm angle: {exc}") from None
+
+
+def _cmd_show(args: argparse.Namespace) -> int:
+    from yumi_pin import viz
+
+    scene = _scene_for(args)
+    if args.html:
+        try:
+            path = viz.write_html(scene, args.html)
+        except OSError as exc:
+            raise UsageError(f"cannot write {args.html}: {exc.strerror or exc}") from None
+        print(f"wrote {path} ({scene.title}; one self-contained page, open it in a browser)")
+        return 0
+    try:
+        server = viz.MeshcatServer(port=args.port)
+    except RuntimeError as exc:
+        raise UsageError(str(exc)) from None
+    with server:
+        viz.draw(scene, server.visualizer())
+        until = "until Ctrl-C" if args.timeout is None else f"for {args.timeout:g} s (or until Ctrl-C)"
+        print(f"{scene.title}: serving at {server.web_url} {until}", flush=True)
+        try:
+            time.sleep(args.timeout if args.timeout is not None else 10**9)
+        except KeyboardInterrupt:
+            pass
+    print("stopped", flush=True)
+    return 0
+
+
+def _cmd_gallery(args: argparse.Namespace) -> int:
+    from yumi_pin import viz
+
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"{out} exists and is not a folder")
+    try:
+        written = viz.write_gallery(out, args.only or None)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    except OSError as exc:
+        raise UsageError(f"cannot write into {out}: {exc.strerror or exc}") from None
+    for path in written:
+        print(path)
+    print(f"{len(written) - 1} figure pages and an index: open {written[-1]}")
+    return 0
+
+
 def _cmd_joints(args: argparse.Namespace) -> int:
     rows = [
         {
@@ -471,6 +547,41 @@ def build_parser() -> argparse.ArgumentParser:
     _add_tol(p)
     p.add_argument("--json", action="store_true", help="print JSON: one object, or an array for --file")
     p.set_defaults(func=_cmd_classify)
+
+    p = sub.add_parser(
+        "show",
+        help="3-D scene of a singular pose (meshcat): serve it locally, or --html FILE",
+        description="Draw the arm, its joint axes L1..L7 and the geometry that makes a pose singular. "
+        "CASE is one of the seed's examples (A1a .. B4c, C, Fig4) or a gallery figure "
+        "(fig2a .. fig2i, fig3, fig4, unlisted); --deg gives joint values in degrees instead. "
+        "Serves the scene on a local meshcat server and prints its URL, or with --html writes one "
+        "self-contained page and exits.",
+    )
+    _accept_negative_numbers(p)
+    p.add_argument("name", nargs="?", metavar="CASE", help="a case label (e.g. A2a, C, Fig4) or a figure")
+    p.add_argument("--deg", nargs="+", metavar="Q", help="q1..q7 in degrees, instead of CASE")
+    p.add_argument("--html", metavar="FILE", help="write a self-contained HTML page and exit (no server)")
+    p.add_argument(
+        "--arm-angle",
+        choices=["none", *CONVENTIONS, "both"],
+        default="none",
+        help="also draw the arm angle (the seed's Fig. 3): abb (RobotStudio), seed, or both",
+    )
+    _add_reference(p)
+    _add_tol(p)
+    p.add_argument(
+        "--port", type=int, metavar="N", help="web port of the server (default: first free from 7000)"
+    )
+    p.add_argument("--timeout", type=float, metavar="SECONDS", help="stop serving after this long")
+    p.set_defaults(func=_cmd_show)
+
+    p = sub.add_parser(
+        "gallery",
+        help="static pages of the seed's figures (Fig. 2 a-i, 3, 4, an unlisted pose) and an index",
+    )
+    p.add_argument("--out", required=True, metavar="DIR", help="folder to write into (created if missing)")
+    p.add_argument("--only", nargs="+", metavar="FIGURE", help="only these figures (e.g. fig2a fig3)")
+    p.set_defaults(func=_cmd_gallery)
 
     p = sub.add_parser("urdf", help="write the generated URDF")
     p.add_argument("-o", "--output", metavar="PATH", help="file to write (default: standard output)")

@@ -15,7 +15,16 @@ import numpy as np
 
 from yumi_pin.geometry import NQ
 
-__all__ = ["PaperExample", "paper_example", "paper_examples"]
+__all__ = ["UNLISTED_SINGULAR_DEG", "PaperExample", "paper_example", "paper_examples"]
+
+#: Exactly singular poses within the joint limits that are in none of the seed's cases (degrees,
+#: seed order): ``"generic"`` has q2 and q6 far from zero and only six-screw circuits
+#: (yumi-facts.md section 5); ``"q2_zero"`` has L1 = L3 but no second circuit of the seed's
+#: category A (found by solving det J_-3 = 0 over q4 with the other joints drawn at random).
+UNLISTED_SINGULAR_DEG: dict[str, tuple[float, ...]] = {
+    "generic": (17.19, -21.555996, 38.482919, -71.083394, -44.610071, -32.044004, 28.65),
+    "q2_zero": (30.0, 0.0, 41.074771, -68.834244, 6.606213, 61.802507, 30.0),
+}
 
 _RESOURCE = "paper_examples.csv"
 

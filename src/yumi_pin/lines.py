@@ -22,6 +22,7 @@ __all__ = [
     "LineRelation",
     "Plane",
     "describe",
+    "regulus_transversals",
     "transversals",
 ]
 
@@ -179,6 +180,28 @@ def transversals(lines: list[Line], scale: float = 1.0, rtol: float = 1e-7) -> l
     return [x / np.linalg.norm(x) for x in out]
 
 
+def regulus_transversals(lines: list[Line], count: int = 3) -> list[Line]:
+    """``count`` lines that meet the first three of ``lines`` (pairwise skew), through points of the
+    first spread over the stretch nearest the others. For lines of a regulus these transversals
+    belong to the opposite regulus, so they meet every line of it (what a drawing of a regulus shows).
+    """
+    a, others = lines[0], lines[1:]
+    g = _Geometry(list(lines), 1e-9)
+    stops = [float((g.closest_points(a, ln)[0] - a.point) @ a.direction) for ln in others]
+    lo, hi = min(stops), max(stops)
+    if hi - lo < 1e-6 * g.scale:
+        lo, hi = lo - 0.5 * g.scale, hi + 0.5 * g.scale
+    out = []
+    for t in np.linspace(lo, hi, count):
+        p = a.point + t * a.direction
+        n1, n2 = (np.cross(ln.point - p, ln.direction) for ln in others[:2])
+        d = np.cross(n1, n2)  # the line through p in both planes (p, line 2) and (p, line 3)
+        norm = float(np.linalg.norm(d))
+        if norm > 1e-9 * float(np.linalg.norm(n1) * np.linalg.norm(n2)):
+            out.append(Line(direction=d / norm, point=p))
+    return out
+
+
 def _line_from_plucker(x: np.ndarray, scale: float, tol: float) -> Line | None:
     d, m = x[:3], x[3:] * scale
     nd = np.linalg.norm(d)
@@ -228,10 +251,12 @@ def describe(axes: tuple[int, ...], lines: list[Line], rtol: float = 1e-6) -> Li
         if pencils is not None:
             return pencils
         if _infinitely_many_transversals(list(lines), g.scale):
+            found = regulus_transversals(list(lines))
             return LineRelation(
                 axes,
                 "belong to a regulus",
                 f"{names} belong to a regulus (infinitely many lines meet all four)",
+                lines={f"T{k}": ln for k, ln in enumerate(found, start=1)},
             )
     elif n == 5:
         found = transversals(list(lines), g.scale)
