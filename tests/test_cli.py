@@ -305,3 +305,83 @@ def test_classify_bad_npy(capsys, tmp_path):
     assert code == 2 and "not a readable .npy array" in err
     code, _, err = run(capsys, "classify", "1", "2", "3", "4", "5", "6", "7", "--file", str(path))
     assert code == 2 and "not both" in err
+
+
+# ---- show and gallery (meshcat scenes) ------------------------------------------------------------
+
+
+def test_show_html_writes_one_self_contained_page(capsys, tmp_path):
+    out = tmp_path / "b3b.html"
+    code, text, err = run(capsys, "show", "B3b", "--html", str(out))
+    assert code == 0 and err == "" and str(out) in text
+    page = out.read_text(encoding="utf-8")
+    assert "MeshCat.Viewer" in page and "Case B3b" in page and "belong to a regulus" in page
+    code, _, _ = run(
+        capsys,
+        "show",
+        "--deg",
+        "30",
+        "0",
+        "100.28",
+        "71.62",
+        "10.92",
+        "52.33",
+        "30",
+        "--arm-angle",
+        "both",
+        "--html",
+        str(tmp_path / "pose.html"),
+    )
+    page = (tmp_path / "pose.html").read_text(encoding="utf-8")
+    assert code == 0 and "A2b" in page and "psi (ABB)" in page and "phi (seed, Eq. 14)" in page
+    code, _, _ = run(capsys, "show", "fig3", "--html", str(tmp_path / "fig3.html"))
+    assert code == 0 and "Fig. 3: the arm angle" in (tmp_path / "fig3.html").read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["show"], "say what to show"),
+        (["show", "A9"], "unknown case 'A9'"),
+        (["show", "--deg", "1", "2", "3"], "7 joint values"),
+        (["show", "--deg", "1", "2", "3", "4", "5", "6", "x"], "q7: 'x' is not a number"),
+        (["show", "A2a", "--deg", *["0"] * 7], "not both"),
+        (["show", "fig3", "--arm-angle", "abb"], "gallery figure"),
+        (["show", "A2a", "--html", "/nonexistent/dir/x.html"], "cannot write"),
+        (["show", "A2a", "--arm-angle", "ABB"], "invalid choice"),
+        (["gallery", "--out", "/dev/null"], "not a folder"),
+        (["gallery", "--out", "x", "--only", "fig5"], "no figure 'fig5'"),
+    ],
+)
+def test_show_and_gallery_mistakes_are_one_line_and_exit_2(capsys, argv, message):
+    code, _, err = run(capsys, *argv)
+    assert code == 2 and message in err and len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_gallery_command(capsys, tmp_path):
+    code, out, _ = run(capsys, "gallery", "--out", str(tmp_path / "g"), "--only", "fig2a", "FIG4")
+    assert code == 0 and "2 figure pages and an index" in out
+    assert sorted(p.name for p in (tmp_path / "g").iterdir()) == ["fig2a.html", "fig4.html", "index.html"]
+
+
+def test_show_serves_the_scene_until_interrupted(tmp_path):
+    """The installed console script: prints the URL, serves meshcat's page, stops on Ctrl-C."""
+    import signal
+    import urllib.request
+
+    exe = Path(sys.executable).with_name("yumi-pin")
+    proc = subprocess.Popen(
+        [str(exe), "show", "A2b"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        line = proc.stdout.readline()
+        assert "serving at http://127.0.0.1:" in line, line + proc.stderr.read()
+        url = line.split("serving at ")[1].split()[0]
+        with urllib.request.urlopen(url, timeout=10) as response:
+            assert response.status == 200 and b"main.min.js" in response.read()
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=20)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0 and "stopped" in out and "Traceback" not in err

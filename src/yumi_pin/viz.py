@@ -275,7 +275,7 @@ def wrench_items(wrenches: Iterable[Wrench], near: ArrayLike) -> tuple[Item, ...
         foot = w.axis.point + ((near - w.axis.point) @ w.axis.direction) * w.axis.direction
         a, b = foot - 0.25 * w.axis.direction, foot + 0.25 * w.axis.direction
         out.append(_segment(path, a, b, COLORS["wrench"], 0.0035))
-        text = f"wrench {k}, pitch {w.pitch * 1000:.0f} mm"
+        text = f"wrench {k}, pitch {w.pitch * 1000:.1f} mm"
         out.append(_label(f"{path}_label", b + 0.02 * w.axis.direction, text, COLORS["wrench"]))
     return tuple(out)
 
@@ -377,7 +377,7 @@ def arm_angle_items(
 
 
 def _fmt_q(q: np.ndarray) -> str:
-    return "(" + ", ".join(f"{v:.2f}" for v in np.degrees(q)) + ") deg"
+    return "(" + ", ".join(f"{round(v, 2) + 0.0:.2f}" for v in np.degrees(q)) + ") deg"  # no "-0.00"
 
 
 def pose_scene(
