@@ -87,9 +87,16 @@ def test_classification_page_and_readme_match_the_code():
     assert _page_module("classification_page").stale() == []
 
 
-def test_readme_python_example_runs():
+def test_readme_python_example_runs(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the examples write files
     text = (REPO / "README.md").read_text(encoding="utf-8")
     blocks = re.findall(r"```python\n(.*?)\n```", text, flags=re.DOTALL)
     assert blocks
     for block in blocks:
         exec(compile(block, "README.md", "exec"), {})
+
+
+def test_readme_screenshot_exists_and_is_a_png():
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    (image,) = re.findall(r"!\[[^\]]*\]\((docs/images/[^)]+\.png)\)", text)
+    assert (REPO / image).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
