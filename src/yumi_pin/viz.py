@@ -233,7 +233,7 @@ def relation_items(relations: list[LineRelation], lines: tuple[Line, ...]) -> tu
         members = [lines[i - 1] for i in rel.axes]
         for name, p in rel.points.items():
             out.append(_point(f"{base}/points/{name}", p, color, 0.012))
-            out.append(_label(f"{base}/points/{name}_label", p + 0.03 * _UP, name, color))
+            out.append(_label(f"{base}/points/{name}_label", p + 0.04 * _UP, name, color))
         for name, plane in rel.planes.items():
             inside = [ln.point for ln in members if abs(ln.direction @ plane.normal) < 1e-3]
             out.append(_plane_patch(f"{base}/planes/{name}", plane.normal, plane.point, inside, color))
@@ -320,9 +320,9 @@ def arm_angle_items(
     strip = [(-0.1, -0.14), (1.1, -0.14), (1.1, 0.14), (-0.1, 0.14)]
     out = [
         _point("arm_angle/S", s, COLORS["points"]),
-        _label("arm_angle/S_label", s + 0.035 * _UP, "S", COLORS["points"]),
+        _label("arm_angle/S_label", s + 0.04 * _UP, "S", COLORS["points"]),
         _point("arm_angle/W", w, COLORS["points"]),
-        _label("arm_angle/W_label", w + 0.035 * _UP, "W (WCP)", COLORS["points"]),
+        _label("arm_angle/W_label", w + 0.04 * _UP, "W (WCP)", COLORS["points"]),
         _segment("arm_angle/SW", s - 0.1 * length * e, s + 1.15 * length * e, COLORS["points"], 0.002),
         _segment("arm_angle/e_r", s, s + 0.15 * g.reference, COLORS["reference"], 0.003),
         _label("arm_angle/e_r_label", s + 0.17 * g.reference, "e_r", COLORS["reference"]),
@@ -808,7 +808,11 @@ def notebook_view(scene: Scene, height: int = 480):
     from IPython.display import HTML
 
     page = static_html(scene).replace("&", "&amp;").replace('"', "&quot;")
-    return HTML(f'<iframe srcdoc="{page}" style="width: 100%; height: {height}px; border: none"></iframe>')
+    with warnings.catch_warnings():  # IPython suggests IFrame, which cannot take a page inline
+        warnings.filterwarnings("ignore", "Consider using IPython.display.IFrame", UserWarning)
+        return HTML(
+            f'<iframe srcdoc="{page}" style="width: 100%; height: {height}px; border: none"></iframe>'
+        )
 
 
 # ---- screenshots with a real browser --------------------------------------------------------
