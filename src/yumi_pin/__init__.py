@@ -43,7 +43,7 @@ from yumi_pin.configuration import (
     jacobian_minor,
     kinematic_limitation,
 )
-from yumi_pin.examples import PaperExample, paper_example, paper_examples
+from yumi_pin.examples import UNLISTED_SINGULAR_DEG, PaperExample, paper_example, paper_examples
 from yumi_pin.geometry import (
     ABB_AXIS_TO_SEED,
     DH_TABLE,
@@ -104,6 +104,7 @@ __all__ = [
     "SEED_SCREW_FRAME",
     "SEED_TO_ABB_AXIS",
     "TOL_DEG",
+    "UNLISTED_SINGULAR_DEG",
     "UPPER_LIMITS",
     "URDF_PATH",
     "VELOCITY_LIMITS",
