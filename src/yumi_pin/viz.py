@@ -502,10 +502,11 @@ def _fig4(
 def _unlisted() -> Scene:
     q = np.radians(UNLISTED_SINGULAR_DEG["generic"])
     intro = (
-        "A singular pose the seed does not list, found by minimising the smallest singular value of J "
-        "from random starts: rank 5 with q2 and q6 far from zero, within the joint limits. Its only "
-        "dependent sets of joint screws have six members, so the six highlighted axes belong to a linear complex, which no finite set of points, "
-        "planes or lines shows; the lost-motion wrench is the complex's axis.",
+        "A singular pose the seed does not list, found by minimising the smallest singular value "
+        "of J from random starts: rank 5 with q2 and q6 far from zero, within the joint limits. "
+        "Its only dependent sets of joint screws have six members, so the six highlighted axes "
+        "belong to a linear complex, which no finite set of points, planes or lines shows; the "
+        "lost-motion wrench is the complex's axis.",
     )
     return pose_scene(q, title="A singular pose outside the seed's cases", intro=intro)
 
