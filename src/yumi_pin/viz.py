@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike
 
-from yumi_pin.arm_angles import CONVENTIONS, arm_angle, arm_angle_geometry
+from yumi_pin.arm_angles import CONVENTIONS, RepresentationSingularityError, arm_angle, arm_angle_geometry
 from yumi_pin.classification import TOL_DEG, Classification, Wrench, classify
 from yumi_pin.configuration import config_label, kinematic_limitation
 from yumi_pin.examples import UNLISTED_SINGULAR_DEG, paper_example
@@ -315,7 +315,10 @@ def arm_angle_items(
     mid = 0.5 * (s + w)
     n = g.normal
     if n is None:
-        raise ValueError("the reference plane is undefined at this pose: SW is parallel to e_r")
+        reason = "the line from the shoulder to the WCP is parallel to the reference direction"
+        raise RepresentationSingularityError(
+            f"the reference plane is undefined at this pose: {reason}", 0.0, reason
+        )
     across = np.cross(e, n)  # in the reference plane, normal to SW
     strip = [(-0.1, -0.14), (1.1, -0.14), (1.1, 0.14), (-0.1, 0.14)]
     out = [
