@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import os
 from pathlib import Path
 
 import numpy as np
@@ -46,3 +47,33 @@ def ik_solutions() -> list[tuple[np.ndarray, bool]]:
     with open(DATA / "ik_solutions.csv", encoding="utf-8") as fh:
         rows = list(csv.DictReader(line for line in fh if not line.startswith("#")))
     return [(np.radians([float(r[f"q{i}"]) for i in range(1, 8)]), r["within_limits"] == "1") for r in rows]
+
+
+@pytest.fixture(scope="session")
+def chromium() -> str:
+    """Chromium's path; skips without it, unless YUMI_PIN_REQUIRE_BROWSER is set (CI), then fails."""
+    from yumi_pin.viz import find_chromium
+
+    exe = find_chromium()
+    if exe is None:
+        if os.environ.get("YUMI_PIN_REQUIRE_BROWSER"):
+            pytest.fail("YUMI_PIN_REQUIRE_BROWSER is set but no Chromium is on PATH")
+        pytest.skip("no Chromium on PATH (apt-get install chromium); .ci/run installs it")
+    return exe
+
+
+def drawn_pixels(png: Path) -> tuple[int, int]:
+    """Pixels of the highlight colour, and pixels unlike the page's background gradient, in the
+    right half of a screenshot (the 3-D view, clear of the caption) below meshcat's controls bar."""
+    from PIL import Image
+
+    from yumi_pin.viz import COLORS
+
+    img = np.asarray(Image.open(png).convert("RGB")).astype(int)
+    view = img[40:, img.shape[1] // 2 :]
+    red = COLORS["highlight"]
+    target = np.array([(red >> 16) & 255, (red >> 8) & 255, red & 255])
+    lit = int(np.sum(np.all(np.abs(view - target) <= 12, axis=-1)))
+    row_median = np.median(view, axis=1, keepdims=True)  # the background varies by row only
+    other = int(np.sum(np.any(np.abs(view - row_median) > 40, axis=-1)))
+    return lit, other

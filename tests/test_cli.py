@@ -385,3 +385,21 @@ def test_show_serves_the_scene_until_interrupted(tmp_path):
         if proc.poll() is None:
             proc.kill()
     assert proc.returncode == 0 and "stopped" in out and "Traceback" not in err
+
+
+def test_a_browser_draws_the_served_scene(chromium, tmp_path):
+    """``show`` without --html: a real browser opens the printed URL and gets the scene over meshcat's
+    websocket."""
+    from conftest import drawn_pixels
+    from yumi_pin.viz import screenshot
+
+    exe = Path(sys.executable).with_name("yumi-pin")
+    proc = subprocess.Popen([str(exe), "show", "B3b", "--timeout", "120"], stdout=subprocess.PIPE, text=True)
+    try:
+        line = proc.stdout.readline()
+        url = line.split("serving at ")[1].split()[0]
+        lit, other = drawn_pixels(screenshot(url, tmp_path / "served.png", (1000, 700)))
+    finally:
+        proc.kill()
+        proc.wait(timeout=20)
+    assert lit > 500 and other > 5000

@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import umsgpack
-from PIL import Image
 
+from conftest import drawn_pixels
 from yumi_pin import arm_angle, arm_angle_geometry, classify, joint_axes, paper_example
 from yumi_pin.viz import (
     COLORS,
@@ -25,7 +25,6 @@ from yumi_pin.viz import (
     axis_items,
     case_scene,
     figure,
-    find_chromium,
     pose_scene,
     screenshot,
     static_html,
@@ -245,29 +244,6 @@ def test_gallery_writes_every_figure_and_an_index(tmp_path):
 
 
 # ---- a real browser -----------------------------------------------------------------------------
-
-
-@pytest.fixture(scope="module")
-def chromium() -> str:
-    exe = find_chromium()
-    if exe is None:
-        if os.environ.get("YUMI_PIN_REQUIRE_BROWSER"):
-            pytest.fail("YUMI_PIN_REQUIRE_BROWSER is set but no Chromium is on PATH")
-        pytest.skip("no Chromium on PATH (apt-get install chromium); .ci/run installs it")
-    return exe
-
-
-def drawn_pixels(png: Path) -> tuple[int, int]:
-    """Pixels of the highlight colour, and pixels unlike the page's background gradient, right of
-    the caption (the 3-D view only)."""
-    img = np.asarray(Image.open(png).convert("RGB")).astype(int)
-    view = img[40:, img.shape[1] // 2 :]  # right half, below meshcat's controls bar
-    red = COLORS["highlight"]
-    target = np.array([(red >> 16) & 255, (red >> 8) & 255, red & 255])
-    lit = int(np.sum(np.all(np.abs(view - target) <= 12, axis=-1)))
-    row_median = np.median(view, axis=1, keepdims=True)  # the background varies by row only
-    other = int(np.sum(np.any(np.abs(view - row_median) > 40, axis=-1)))
-    return lit, other
 
 
 def test_a_browser_draws_the_exported_page(chromium, b3b_page, tmp_path):

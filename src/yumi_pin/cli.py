@@ -403,6 +403,9 @@ def _cmd_show(args: argparse.Namespace) -> int:
         viz.draw(scene, server.visualizer())
         until = "until Ctrl-C" if args.timeout is None else f"for {args.timeout:g} s (or until Ctrl-C)"
         print(f"{scene.title}: serving at {server.web_url} {until}", flush=True)
+        for paragraph in scene.caption:
+            print(f"  {paragraph}")
+        print("  colours: " + "; ".join(f"#{color:06x} {text}" for text, color in scene.legend), flush=True)
         try:
             time.sleep(args.timeout if args.timeout is not None else 10**9)
         except KeyboardInterrupt:

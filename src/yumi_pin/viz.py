@@ -845,13 +845,14 @@ def find_chromium() -> str | None:
 def screenshot(
     page: str | Path, png: str | Path, size: tuple[int, int] = (1000, 700), timeout: float = 120
 ) -> Path:
-    """Open the HTML file ``page`` in headless Chromium (software WebGL) and save a PNG of
-    ``size`` (width, height in pixels) to ``png``. Raises RuntimeError when no Chromium is found
-    or it fails."""
+    """Open ``page`` (an HTML file, or an ``http://`` URL such as a meshcat server's) in headless
+    Chromium (software WebGL) and save a PNG of ``size`` (width, height in pixels) to ``png``.
+    Raises RuntimeError when no Chromium is found or it fails."""
     exe = find_chromium()
     if exe is None:
         raise RuntimeError("no Chromium found on PATH (on Debian: apt-get install chromium)")
-    page, png = Path(page).resolve(), Path(png).resolve()
+    png = Path(png).resolve()
+    url = page if str(page).startswith(("http://", "https://")) else Path(page).resolve().as_uri()
     with tempfile.TemporaryDirectory(prefix="yumi-pin-chromium-") as profile:
         cmd = [
             exe,
@@ -860,7 +861,7 @@ def screenshot(
             f"--window-size={size[0]},{size[1]}",
             "--virtual-time-budget=8000",
             f"--screenshot={png}",
-            page.as_uri(),
+            str(url),
         ]
         done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, check=False)
     if done.returncode != 0 or not png.exists():
