@@ -145,6 +145,7 @@ class Scene:
     legend: tuple[tuple[str, int], ...] = ()
     classification: Classification | None = field(default=None, repr=False)
     view: np.ndarray | None = None  # unit direction from the scene towards the camera (default: side)
+    zoom: float = 1.0  # > 1 brings the camera closer
 
     def item(self, path: str) -> Item:
         """The item at ``path``; KeyError if there is none."""
@@ -320,7 +321,7 @@ def arm_angle_items(
             f"the reference plane is undefined at this pose: {reason}", 0.0, reason
         )
     across = np.cross(e, n)  # in the reference plane, normal to SW
-    strip = [(-0.1, -0.14), (1.1, -0.14), (1.1, 0.14), (-0.1, 0.14)]
+    strip = [(-0.1, -0.35), (1.1, -0.35), (1.1, 0.35), (-0.1, 0.35)]
     out = [
         _point("arm_angle/S", s, COLORS["points"]),
         _label("arm_angle/S_label", s + 0.04 * _UP, "S", COLORS["points"]),
@@ -337,7 +338,7 @@ def arm_angle_items(
             opacity=0.2,
         ),
     ]
-    radius = 0.3 * length
+    radius = 0.3 * length  # the arcs, inside the planes drawn
     for c in conventions:
         angle = arm_angle(q, c, reference)
         if c == "abb":
@@ -439,9 +440,15 @@ def pose_scene(
     conventions = tuple(conventions)
     if conventions:
         items += arm_angle_items(shown, conventions, reference)
-        legend += [("reference plane (S, W, e_r)", COLORS["reference"]), ("arm plane", COLORS["arm plane"])]
+        legend.append(("reference plane (S, W, e_r) and its normal", COLORS["reference"]))
         for conv in conventions:
-            legend.append(("psi (ABB)" if conv == "abb" else "phi (seed, Eq. 14)", COLORS[conv]))
+            if conv == "abb":
+                legend.append(("ABB's arm plane: through SW, normal to h4 projected", COLORS["arm plane"]))
+                legend.append(("psi (ABB), from x to h4 projected, about SW", COLORS["abb"]))
+            else:
+                legend.append(
+                    ("the seed's arm plane (normal h4) and phi (Eq. 14), from n to h4", COLORS["seed"])
+                )
     heading = title or (
         f"yumi-pin: {', '.join(c.cases)}" if c.listed else "yumi-pin: a pose of the single-arm YuMi"
     )
@@ -480,9 +487,9 @@ def _fig3() -> Scene:
     )
     s = pose_scene(q, conventions=CONVENTIONS, title="Fig. 3: the arm angle", intro=intro)
     g = arm_angle_geometry(q)
-    across = np.cross(g.e_sw, g.normal)
-    view = 0.8 * g.normal + 0.6 * across + 0.15 * g.e_sw  # both planes seen at an angle
-    return Scene(s.q, s.title, s.caption, s.items, s.legend, s.classification, view)
+    views = [0.75 * g.e_sw + 0.45 * sign * (g.normal + np.cross(g.e_sw, g.normal)) for sign in (1, -1)]
+    view = max(views, key=lambda v: v[2])  # nearly along SW, so the planes fan out from it; from above
+    return Scene(s.q, s.title, s.caption, s.items, s.legend, s.classification, view, zoom=1.8)
 
 
 def _fig4(
@@ -624,7 +631,7 @@ def _camera(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
         forward = _unit(reach) if np.linalg.norm(reach) >= 0.05 else np.array([0.0, 1.0, 0.0])
         view = _unit(side + 0.45 * forward + 0.4 * np.array([0.0, 0.0, 1.0]))
     radius = max(0.3, 0.5 * float(np.linalg.norm(hi - lo)))
-    distance = 1.1 * radius / math.sin(math.radians(30))
+    distance = 1.1 * radius / math.sin(math.radians(30)) / scene.zoom
     # the caption covers the left third of the page: look a little to the left of the scene
     right = np.cross([0.0, 0.0, 1.0], view)  # the page's right: forward (-view) x up
     right = _unit(right) if np.linalg.norm(right) > 1e-6 else np.array([0.0, 1.0, 0.0])
