@@ -333,7 +333,7 @@ def test_show_html_writes_one_self_contained_page(capsys, tmp_path):
         str(tmp_path / "pose.html"),
     )
     page = (tmp_path / "pose.html").read_text(encoding="utf-8")
-    assert code == 0 and "A2b" in page and "psi (ABB)" in page and "phi (seed, Eq. 14)" in page
+    assert code == 0 and "A2b" in page and "psi (ABB)" in page and "phi (Eq. 14)" in page
     code, _, _ = run(capsys, "show", "fig3", "--html", str(tmp_path / "fig3.html"))
     assert code == 0 and "Fig. 3: the arm angle" in (tmp_path / "fig3.html").read_text(encoding="utf-8")
 
