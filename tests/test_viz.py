@@ -162,7 +162,9 @@ def test_wrench_items_lie_on_the_lost_wrench_axes():
             np.testing.assert_allclose(_unit(b - a), _unit(w.moment), atol=1e-12)
         else:
             assert max(distance_to_line(p, w.axis) for p in (a, b)) < 1e-12
-            assert f"pitch {w.pitch * 1000:.1f} mm" in items[f"lost_motion/wrench{k}_label"].text
+            assert (
+                f"pitch {round(w.pitch * 1000, 1) + 0.0:.1f} mm" in items[f"lost_motion/wrench{k}_label"].text
+            )
 
 
 def test_regular_pose_scene_and_the_unlisted_pose():
@@ -269,3 +271,15 @@ def test_write_html_then_browser_for_an_arbitrary_pose(chromium, tmp_path):
     page = write_html(scene, tmp_path / "a2b.html")
     lit, other = drawn_pixels(screenshot(page, ARTIFACTS / "a2b.png", (900, 600)))
     assert lit > 200 and other > 3000
+
+
+def test_gallery_thumbnails_are_pictures_of_the_pages(chromium, tmp_path):
+    written = write_gallery(tmp_path, ["fig2c"], thumbnails=True)
+    assert [p.relative_to(tmp_path).as_posix() for p in written] == [
+        "fig2c.html",
+        "thumbs/fig2c.png",
+        "index.html",
+    ]
+    assert '<img src="thumbs/fig2c.png"' in written[-1].read_text(encoding="utf-8")
+    lit, other = drawn_pixels(written[1])
+    assert lit > 500 and other > 5000

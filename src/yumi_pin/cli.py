@@ -421,14 +421,15 @@ def _cmd_gallery(args: argparse.Namespace) -> int:
     if out.exists() and not out.is_dir():
         raise UsageError(f"{out} exists and is not a folder")
     try:
-        written = viz.write_gallery(out, args.only or None)
-    except ValueError as exc:
+        written = viz.write_gallery(out, args.only or None, thumbnails=args.thumbnails)
+    except (ValueError, RuntimeError) as exc:
         raise UsageError(str(exc)) from None
     except OSError as exc:
         raise UsageError(f"cannot write into {out}: {exc.strerror or exc}") from None
     for path in written:
         print(path)
-    print(f"{len(written) - 1} figure pages and an index: open {written[-1]}")
+    pages = sum(p.suffix == ".html" for p in written) - 1
+    print(f"{pages} figure pages and an index: open {written[-1]}")
     return 0
 
 
@@ -584,6 +585,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--out", required=True, metavar="DIR", help="folder to write into (created if missing)")
     p.add_argument("--only", nargs="+", metavar="FIGURE", help="only these figures (e.g. fig2a fig3)")
+    p.add_argument(
+        "--thumbnails", action="store_true", help="picture each page for the index (needs Chromium)"
+    )
     p.set_defaults(func=_cmd_gallery)
 
     p = sub.add_parser("urdf", help="write the generated URDF")

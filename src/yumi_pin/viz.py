@@ -276,7 +276,7 @@ def wrench_items(wrenches: Iterable[Wrench], near: ArrayLike) -> tuple[Item, ...
         foot = w.axis.point + ((near - w.axis.point) @ w.axis.direction) * w.axis.direction
         a, b = foot - 0.25 * w.axis.direction, foot + 0.25 * w.axis.direction
         out.append(_segment(path, a, b, COLORS["wrench"], 0.0035))
-        text = f"wrench {k}, pitch {w.pitch * 1000:.1f} mm"
+        text = f"wrench {k}, pitch {_mm(w.pitch)} mm"
         out.append(_label(f"{path}_label", b + 0.02 * w.axis.direction, text, COLORS["wrench"]))
     return tuple(out)
 
@@ -380,6 +380,10 @@ def arm_angle_items(
     return tuple(out)
 
 
+def _mm(metres: float) -> str:
+    return f"{round(metres * 1000, 1) + 0.0:.1f}"  # no "-0.0"
+
+
 def _fmt_q(q: np.ndarray) -> str:
     return "(" + ", ".join(f"{round(v, 2) + 0.0:.2f}" for v in np.degrees(q)) + ") deg"  # no "-0.00"
 
@@ -427,7 +431,7 @@ def pose_scene(
         )
         caption.append("Conditions: " + "; ".join(c.conditions) + ".")
         pitches = ", ".join(
-            "pure moment" if w.axis is None else f"pitch {w.pitch * 1000:.1f} mm" for w in c.lost_motion
+            "pure moment" if w.axis is None else f"pitch {_mm(w.pitch)} mm" for w in c.lost_motion
         )
         caption.append(
             f"Lost motion: {len(c.lost_motion)} wrench(es) that no joint motion works against ({pitches})."
@@ -612,28 +616,38 @@ def _draw_item(vis, it: Item) -> None:
     node.set_transform(pose)
 
 
+def _best_view(points: np.ndarray) -> np.ndarray:
+    """Of views from 12 directions around and 25 deg above the scene, the one showing ``points``
+    most spread out on the page (the largest area of their projected spread)."""
+    centred = points - points.mean(axis=0)
+    best, best_score = None, -1.0
+    for azimuth in np.radians(np.arange(0, 360, 30)):
+        view = np.array(
+            [math.cos(azimuth) * math.cos(0.44), math.sin(azimuth) * math.cos(0.44), math.sin(0.44)]
+        )
+        right = _unit(np.cross(_UP, view))
+        up = np.cross(view, right)
+        flat = np.stack([centred @ right, centred @ up], axis=1)
+        score = float(np.linalg.det(flat.T @ flat))
+        if score > best_score + 1e-12:
+            best, best_score = view, score
+    return best
+
+
 def _camera(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
-    """Target and eye position (base frame): the arm seen from the side, a little from above."""
+    """Target and eye position (base frame): by default the arm seen from where it looks largest,
+    a little from above."""
     dh = frames(scene.q)
-    pts = [*dh[:, :3, 3], *joint_placements(scene.q)[:, :3, 3]]
-    pts += [p for it in scene.items if it.kind in ("point", "polygon") for p in it.points]
-    box = np.array(pts)
+    arm = np.array([*dh[:, :3, 3], *joint_placements(scene.q)[:, :3, 3]])
+    extra = [p for it in scene.items if it.kind in ("point", "polygon") for p in it.points]
+    box = np.array([*arm, *extra])
     lo, hi = box.min(axis=0), box.max(axis=0)
     target = 0.5 * (lo + hi)
-    reach = dh[7][:3, 3] - dh[0][:3, 3]
-    reach[2] = 0.0
-    if scene.view is not None:
-        view = _unit(np.asarray(scene.view, dtype=float))
-    else:
-        side = (
-            np.array([1.0, 0.0, 0.0]) if np.linalg.norm(reach) < 0.05 else np.cross([0, 0, 1.0], _unit(reach))
-        )
-        forward = _unit(reach) if np.linalg.norm(reach) >= 0.05 else np.array([0.0, 1.0, 0.0])
-        view = _unit(side + 0.45 * forward + 0.4 * np.array([0.0, 0.0, 1.0]))
+    view = _best_view(box) if scene.view is None else _unit(np.asarray(scene.view, dtype=float))
     radius = max(0.3, 0.5 * float(np.linalg.norm(hi - lo)))
     distance = 1.1 * radius / math.sin(math.radians(30)) / scene.zoom
     # the caption covers the left third of the page: look a little to the left of the scene
-    right = np.cross([0.0, 0.0, 1.0], view)  # the page's right: forward (-view) x up
+    right = np.cross(_UP, view)  # the page's right: forward (-view) x up
     right = _unit(right) if np.linalg.norm(right) > 1e-6 else np.array([0.0, 1.0, 0.0])
     target = target - 0.3 * distance * math.tan(math.radians(37.5)) * right
     return target, target + view * distance
@@ -779,14 +793,20 @@ def write_html(scene: Scene, path: str | Path) -> Path:
     return path
 
 
-def write_gallery(out: str | Path, names: Iterable[str] | None = None) -> list[Path]:
+def write_gallery(
+    out: str | Path, names: Iterable[str] | None = None, thumbnails: bool = False
+) -> list[Path]:
     """Write one static page per figure (:data:`FIGURES`, or ``names``) and an ``index.html`` into
-    the folder ``out`` (created if missing). Returns the paths written, the index last."""
+    the folder ``out`` (created if missing). With ``thumbnails``, headless Chromium photographs each
+    page into ``out/thumbs/NAME.png`` for the index (RuntimeError without Chromium). Returns the
+    paths written, the index last."""
     out = Path(out)
     chosen = list(FIGURES) if names is None else [n.lower() for n in names]
     for n in chosen:
         if n not in FIGURES:
             raise ValueError(f"no figure {n!r}; the figures are: {', '.join(FIGURES)}")
+    if thumbnails and find_chromium() is None:
+        raise RuntimeError("thumbnails need Chromium on PATH (on Debian: apt-get install chromium)")
     out.mkdir(parents=True, exist_ok=True)
     written, entries = [], []
     with MeshcatServer() as server:
@@ -795,15 +815,22 @@ def write_gallery(out: str | Path, names: Iterable[str] | None = None) -> list[P
             path = out / f"{name}.html"
             path.write_text(_export(scene, server), encoding="utf-8")
             written.append(path)
+            image = ""
+            if thumbnails:
+                (out / "thumbs").mkdir(exist_ok=True)
+                thumb = screenshot(path, out / "thumbs" / f"{name}.png", (1000, 640))
+                written.append(thumb)
+                image = f'<a href="{path.name}"><img src="thumbs/{thumb.name}" alt="" width="500"></a>'
             entries.append(
                 f'<li><a href="{path.name}">{html.escape(scene.title)}</a>'
-                f"<p>{html.escape(' '.join(scene.caption))}</p></li>"
+                f"<p>{html.escape(' '.join(scene.caption))}</p>{image}</li>"
             )
     index = out / "index.html"
     index.write_text(
         "<!DOCTYPE html>\n<html><head><meta charset=utf-8><title>yumi-pin gallery</title>"
         "<style>body{font:15px/1.45 sans-serif;max-width:900px;margin:2em auto;padding:0 1em;color:#222}"
-        "li{margin-bottom:1.1em}li p{margin:.2em 0;color:#444}</style></head><body>"
+        "li{margin-bottom:1.1em}li p{margin:.2em 0;color:#444}img{border:1px solid #ccc}</style>"
+        "</head><body>"
         "<h1>yumi-pin gallery: the figures of <i>Singularities of ABB's YuMi 7-DOF robot arm</i></h1>"
         "<p>Each page is a self-contained 3-D scene (meshcat; drag to turn, scroll to zoom), drawn "
         "from the yumi-pin model and its classification, not copied from the paper.</p>"
