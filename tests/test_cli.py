@@ -350,6 +350,14 @@ def test_show_html_writes_one_self_contained_page(capsys, tmp_path):
         (["show", "A2a", "--html", "/nonexistent/dir/x.html"], "cannot write"),
         (["show", "A2a", "--arm-angle", "ABB"], "invalid choice"),
         (["gallery", "--out", "/dev/null"], "not a folder"),
+        (["gallery", "--out", ""], "needs a folder name"),
+        (["show", "A2a", "--html", ""], "needs a file name"),
+        (["show", "A2a", "--timeout", "-1"], "non-negative number of seconds"),
+        (["show", "A2a", "--timeout", "nan"], "non-negative number of seconds"),
+        (["show", "A2a", "--port", "70000"], "not a port number"),
+        (["show", "A2a", "--port", "0"], "not a port number"),
+        (["show", "fig3", "--reference", "y"], "gallery figure"),
+        (["show", "fig2a", "--tol-deg", "0.2"], "gallery figure"),
         (["gallery", "--out", "x", "--only", "fig5"], "no figure 'fig5'"),
     ],
 )
@@ -403,3 +411,17 @@ def test_a_browser_draws_the_served_scene(chromium, tmp_path):
         proc.kill()
         proc.wait(timeout=20)
     assert lit > 500 and other > 5000
+
+
+def test_show_fig4_takes_either_convention_and_a_negative_reference_vector(capsys, tmp_path):
+    code, _, err = run(capsys, "show", "Fig4", "--arm-angle", "seed", "--html", str(tmp_path / "f.html"))
+    page = (tmp_path / "f.html").read_text(encoding="utf-8")
+    assert code == 0 and err == "" and "Fig. 4" in page and "phi (Eq. 14)" in page
+    code, out, err = run(capsys, "arm-angle", *["10"] * 7, "--reference", "-0.8,0.1,0.5")
+    assert code == 0 and err == "" and "reference -0.8,0.1,0.5" in out
+
+
+def test_gallery_only_writes_each_figure_once(capsys, tmp_path):
+    code, out, _ = run(capsys, "gallery", "--out", str(tmp_path), "--only", "fig3", "FIG3")
+    assert code == 0 and "1 figure page and an index" in out
+    assert (tmp_path / "index.html").read_text(encoding="utf-8").count('href="fig3.html"') == 1

@@ -11,6 +11,7 @@ import argparse
 import csv
 import json
 import math
+import os
 import re
 import sys
 import time
@@ -369,17 +370,20 @@ def _scene_for(args: argparse.Namespace):
         if args.deg is not None:
             return viz.pose_scene(_parse_pose(args.deg, radians=False), args.tol_deg, conventions, reference)
         name = args.name.lower()
-        if name in viz.FIGURES and not conventions:
-            return viz.figure(name)
-        if name in viz.FIGURES:
-            raise UsageError(f"{args.name} is a gallery figure; --arm-angle goes with a case or --deg")
         cases = [e.case for e in paper_examples()]
-        if name not in {c.lower() for c in cases}:
+        if name in {c.lower() for c in cases}:  # before the figures: "Fig4" is both
+            return viz.case_scene(name, args.tol_deg, conventions, reference)
+        if name not in viz.FIGURES:
             raise UsageError(
                 f"unknown case {args.name!r}: expected one of {', '.join(cases)} "
                 f"(or a gallery figure: {', '.join(viz.FIGURES)})"
             )
-        return viz.case_scene(name, args.tol_deg, conventions, reference)
+        if conventions or args.reference != "z" or args.tol_deg != TOL_DEG:
+            raise UsageError(
+                f"{args.name} is a gallery figure, drawn as in the gallery; "
+                "--arm-angle, --reference and --tol-deg go with a case or --deg"
+            )
+        return viz.figure(name)
     except RepresentationSingularityError as exc:
         raise UsageError(f"cannot draw the arm angle: {exc}") from None
 
@@ -387,8 +391,10 @@ def _scene_for(args: argparse.Namespace):
 def _cmd_show(args: argparse.Namespace) -> int:
     from yumi_pin import viz
 
+    if args.html is not None and not args.html.strip():
+        raise UsageError("--html needs a file name")
     scene = _scene_for(args)
-    if args.html:
+    if args.html is not None:
         try:
             path = viz.write_html(scene, args.html)
         except OSError as exc:
@@ -417,6 +423,8 @@ def _cmd_show(args: argparse.Namespace) -> int:
 def _cmd_gallery(args: argparse.Namespace) -> int:
     from yumi_pin import viz
 
+    if not args.out.strip():
+        raise UsageError("--out needs a folder name")
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise UsageError(f"{out} exists and is not a folder")
@@ -425,11 +433,11 @@ def _cmd_gallery(args: argparse.Namespace) -> int:
     except (ValueError, RuntimeError) as exc:
         raise UsageError(str(exc)) from None
     except OSError as exc:
-        raise UsageError(f"cannot write into {out}: {exc.strerror or exc}") from None
+        raise UsageError(f"cannot write {exc.filename or out}: {exc.strerror or exc}") from None
     for path in written:
         print(path)
     pages = sum(p.suffix == ".html" for p in written) - 1
-    print(f"{pages} figure pages and an index: open {written[-1]}")
+    print(f"{pages} figure page{'s' if pages != 1 else ''} and an index: open {written[-1]}")
     return 0
 
 
@@ -458,7 +466,9 @@ def _cmd_joints(args: argparse.Namespace) -> int:
     return 0
 
 
-_NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|nan)$", re.IGNORECASE)
+_NUMBER = r"(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?"
+# a negative number, or a comma-separated vector starting with one (--reference -0.8,0.1,0.5)
+_NEGATIVE_NUMBER = re.compile(rf"^-{_NUMBER}(,\s*[-+]?{_NUMBER})*$|^-(inf|nan)$", re.IGNORECASE)
 
 
 def _accept_negative_numbers(parser: argparse.ArgumentParser) -> None:
@@ -475,6 +485,26 @@ def _tol_deg(text: str) -> float:
         raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
     if not (math.isfinite(value) and value >= 0):
         raise argparse.ArgumentTypeError(f"{text!r} must be a non-negative number of degrees")
+    return value
+
+
+def _port(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if not 1 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a port number (1-65535)")
+    return value
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"{text!r} must be a finite, non-negative number of seconds")
     return value
 
 
@@ -564,7 +594,9 @@ def build_parser() -> argparse.ArgumentParser:
     _accept_negative_numbers(p)
     p.add_argument("name", nargs="?", metavar="CASE", help="a case label (e.g. A2a, C, Fig4) or a figure")
     p.add_argument("--deg", nargs="+", metavar="Q", help="q1..q7 in degrees, instead of CASE")
-    p.add_argument("--html", metavar="FILE", help="write a self-contained HTML page and exit (no server)")
+    p.add_argument(
+        "--html", metavar="FILE", help="write a self-contained HTML page and exit (no server left running)"
+    )
     p.add_argument(
         "--arm-angle",
         choices=["none", *CONVENTIONS, "both"],
@@ -574,9 +606,12 @@ def build_parser() -> argparse.ArgumentParser:
     _add_reference(p)
     _add_tol(p)
     p.add_argument(
-        "--port", type=int, metavar="N", help="web port of the server (default: first free from 7000)"
+        "--port",
+        type=_port,
+        metavar="N",
+        help="web port of the server, 1-65535 (default: first free from 7000)",
     )
-    p.add_argument("--timeout", type=float, metavar="SECONDS", help="stop serving after this long")
+    p.add_argument("--timeout", type=_seconds, metavar="SECONDS", help="stop serving after this long")
     p.set_defaults(func=_cmd_show)
 
     p = sub.add_parser(
@@ -615,3 +650,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     except UsageError as exc:
         print(f"yumi-pin {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # the reader went away (yumi-pin ... | head): stop quietly
+        sys.stdout = open(os.devnull, "w")  # Python flushes stdout again at exit
+        return 141

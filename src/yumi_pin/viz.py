@@ -9,9 +9,11 @@ together). :func:`draw` then puts the arm (the URDF's primitive geometry, throug
 :func:`write_gallery` export self-contained HTML pages (meshcat's static export: no server is
 left running and the page needs no network).
 
-Meshcat's world frame is the base frame F0. The gallery's figures follow the seed: Fig. 2 (a)-(i)
-(:data:`FIG2`), Fig. 3 (the arm angle), Fig. 4 (ABB's kinematic limitation), and one singular pose
-the seed does not list. ``import yumi_pin.viz`` loads meshcat; ``import yumi_pin`` does not.
+Items are in the base frame F0, under meshcat's ``/meshcat`` node; :func:`draw` shifts that node
+(and the grid) so that the camera's target is at meshcat's origin. The gallery's figures follow
+the seed: Fig. 2 (a)-(i) (:data:`FIG2`), Fig. 3 (the arm angle), Fig. 4 (ABB's kinematic
+limitation), and one singular pose the seed does not list. ``import yumi_pin.viz`` loads
+meshcat; ``import yumi_pin`` does not.
 """
 
 from __future__ import annotations
@@ -104,7 +106,7 @@ FIG2: dict[str, str] = {
     "i": "C",
 }
 
-#: The pose of the gallery's Fig. 3 (degrees): a generic pose within the limits, arm angle about 40 deg.
+#: The pose of the gallery's Fig. 3 (degrees): a regular pose within the limits, arm angle about 44 deg.
 FIG3_POSE_DEG: tuple[float, ...] = (0.0, -50.0, -130.0, -70.0, 20.0, 40.0, 0.0)
 
 AXIS_HALF_LENGTH = 0.3  # m each side of the foot of the common normal; longer where lines meet
@@ -144,7 +146,7 @@ class Scene:
     items: tuple[Item, ...]
     legend: tuple[tuple[str, int], ...] = ()
     classification: Classification | None = field(default=None, repr=False)
-    view: np.ndarray | None = None  # unit direction from the scene towards the camera (default: side)
+    view: np.ndarray | None = None  # direction from the scene towards the camera (default: the best of 12)
     zoom: float = 1.0  # > 1 brings the camera closer
 
     def item(self, path: str) -> Item:
@@ -263,7 +265,7 @@ def _meeting_point(a: Line, b: Line) -> np.ndarray | None:
 def wrench_items(wrenches: Iterable[Wrench], near: ArrayLike) -> tuple[Item, ...]:
     """The lost-motion wrenches (:func:`yumi_pin.lost_motion`) as segments on their axes, centred at
     the point of each axis nearest ``near`` (e.g. the WCP), labelled with the pitch; a pure moment
-    (no axis) as an arrow from ``near`` along the moment."""
+    (no axis) as a segment from ``near`` along the moment."""
     near = np.asarray(near, dtype=float)
     out = []
     for k, w in enumerate(wrenches, start=1):
@@ -415,14 +417,15 @@ def pose_scene(
                 through += [p for p in (_meeting_point(ln, lines[i - 1]) for i in rel.axes) if p is not None]
     highlight = sorted({i for rel in c.relations for i in rel.axes}) if c.singular else []
     items = list(axis_items(shown, highlight, through))
-    legend = [("joint axes L1..L7", COLORS["axis"])]
+    legend = [("joint axes L1..L7", COLORS["axis"])] if len(highlight) < len(lines) else []
     caption = list(intro)
     if c.singular:
         items += relation_items(c.relations, lines)
         items += wrench_items(c.lost_motion, frames(shown)[6][:3, 3])
         legend.insert(0, ("axes of the conditions", COLORS["highlight"]))
         for k, rel in enumerate(c.relations, start=1):
-            legend.append((rel.text, COLORS[f"relation {(k - 1) % 4 + 1}"]))
+            if rel.points or rel.planes or rel.lines:  # a linear complex draws nothing of its own
+                legend.append((rel.text, COLORS[f"relation {(k - 1) % 4 + 1}"]))
         legend.append(("lost motion: wrench axes", COLORS["wrench"]))
         where = ", ".join(c.cases) if c.listed else "none of the seed's cases (unlisted)"
         caption.append(
@@ -467,9 +470,12 @@ def case_scene(
     ex = paper_example(case)
     if ex.case == "Fig4":
         return _fig4(tuple(conventions) or ("abb",), reference, tol_deg)
+    # the seed gives only the joints that matter for C (theta3 = theta5 = 0, theta4); the others
+    # are its usual 30 deg
+    given = "joints (the seed's 30 deg where it gives none)" if ex.case == "C" else "printed joints"
     intro = (
-        f"The seed's example of case {ex.case} (category {ex.category}, rank {ex.rank}), printed "
-        f"joints {_fmt_q(ex.q)}; the seed's condition: {ex.condition}.",
+        f"The seed's example of case {ex.case} (category {ex.category}, rank {ex.rank}), {given} "
+        f"{_fmt_q(ex.q)}; the seed's condition: {ex.condition}.",
     )
     return pose_scene(ex.q, tol_deg, conventions, reference, title=f"Case {ex.case}", intro=intro)
 
@@ -505,8 +511,9 @@ def _fig4(
         "The seed's Fig. 4: the pose at which RobotStudio reports a 'kinematic limitation'. The "
         f"Jacobian has full rank there; the configuration label is {config_label(ex.q)} and the "
         f"third configuration boundary (det J_-3 = 0) is {math.degrees(lim.distance):.2f} deg away. "
-        "The arm angle psi (drawn) is at a maximum of the self-motion: it can be lowered, "
-        "not raised, which is the limitation RobotStudio reports (docs/arm-angle.md).",
+        "The arm angle psi (drawn) is a fraction of a degree below a maximum along the "
+        "self-motion: it can be lowered freely but hardly raised, which is the limitation "
+        "RobotStudio reports (docs/arm-angle.md).",
     )
     return pose_scene(
         ex.q, tol_deg, conventions, reference, title="Fig. 4: ABB's kinematic limitation", intro=intro
@@ -518,9 +525,9 @@ def _unlisted() -> Scene:
     intro = (
         "A singular pose the seed does not list, found by minimising the smallest singular value "
         "of J from random starts: rank 5 with q2 and q6 far from zero, within the joint limits. "
-        "Its only dependent sets of joint screws have six members, so the six highlighted axes "
-        "belong to a linear complex, which no finite set of points, planes or lines shows; the "
-        "lost-motion wrench is the complex's axis.",
+        "Its only dependent sets of joint screws have six members: all seven axes (every six of "
+        "them dependent) belong to one linear complex, which no finite set of points, planes or "
+        "lines shows; the lost-motion wrench is the complex's axis.",
     )
     return pose_scene(q, title="A singular pose outside the seed's cases", intro=intro)
 
@@ -536,10 +543,10 @@ FIGURES: dict[str, Callable[[], Scene]] = {
 
 def figure(name: str) -> Scene:
     """The scene of one gallery figure: ``"fig2a"`` .. ``"fig2i"``, ``"fig3"``, ``"fig4"``, ``"unlisted"``."""
-    try:
-        return FIGURES[name.lower()]()
-    except KeyError:
-        raise ValueError(f"no figure {name!r}; the figures are: {', '.join(FIGURES)}") from None
+    build = FIGURES.get(name.lower())
+    if build is None:
+        raise ValueError(f"no figure {name!r}; the figures are: {', '.join(FIGURES)}")
+    return build()
 
 
 # ---- drawing into meshcat -------------------------------------------------------------------
@@ -690,6 +697,17 @@ class _Window(ViewerWindow):
         self.connect_zmq()
 
 
+class _Bridge(ZMQWebSocketBridge):
+    """meshcat's server, with its web server bound to ``host`` only (meshcat 0.3.2 binds the web
+    port on every interface and uses ``host`` for the ZeroMQ socket and the printed URL only)."""
+
+    def make_app(self):
+        app = super().make_app()
+        listen, host = app.listen, self.host
+        app.listen = lambda port, **kwargs: listen(port, address=host, **kwargs)
+        return app
+
+
 class MeshcatServer:
     """A meshcat server in this process (a ``ZMQWebSocketBridge`` on a thread of its own), so that
     none outlives the program. ``web_url`` is the page to open, ``zmq_url`` what clients connect to.
@@ -704,7 +722,7 @@ class MeshcatServer:
             asyncio.set_event_loop(asyncio.new_event_loop())
             try:
                 with contextlib.redirect_stderr(io.StringIO()):  # "Port in use, trying another"
-                    box["bridge"] = ZMQWebSocketBridge(host=host, port=port)
+                    box["bridge"] = _Bridge(host=host, port=port)
             except Exception as exc:  # reported to the caller below
                 box["error"] = exc
                 ready.set()
@@ -781,7 +799,8 @@ def _export(scene: Scene, server: MeshcatServer) -> str:
 
 def static_html(scene: Scene) -> str:
     """One self-contained HTML page of ``scene`` (meshcat's static export, with the caption and
-    legend as an overlay): no server, no network needed to view it."""
+    legend as an overlay). A meshcat server runs in this process while it exports, and is stopped;
+    viewing the page needs no server and no network."""
     with MeshcatServer() as server:
         return _export(scene, server)
 
@@ -801,7 +820,7 @@ def write_gallery(
     page into ``out/thumbs/NAME.png`` for the index (RuntimeError without Chromium). Returns the
     paths written, the index last."""
     out = Path(out)
-    chosen = list(FIGURES) if names is None else [n.lower() for n in names]
+    chosen = list(FIGURES) if names is None else list(dict.fromkeys(n.lower() for n in names))
     for n in chosen:
         if n not in FIGURES:
             raise ValueError(f"no figure {n!r}; the figures are: {', '.join(FIGURES)}")
@@ -897,7 +916,10 @@ def screenshot(
             f"--screenshot={png}",
             str(url),
         ]
-        done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, check=False)
+        try:
+            done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, check=False)
+        except subprocess.TimeoutExpired:
+            raise RuntimeError(f"chromium took longer than {timeout:g} s to photograph {url}") from None
     if done.returncode != 0 or not png.exists():
         raise RuntimeError(f"chromium failed (exit {done.returncode}): {done.stderr.strip()[-500:]}")
     return png
