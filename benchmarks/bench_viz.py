@@ -13,28 +13,17 @@ from __future__ import annotations
 
 import json
 import platform
-import time
 from pathlib import Path
 
 import meshcat
 import pinocchio as pin
+from bench_model import best_of  # the same timing loop as the model benchmark
 from pinocchio.visualize import MeshcatVisualizer
 
 import yumi_pin
 from yumi_pin import viz
 
 RESULTS = Path(__file__).parent / "results" / "viz.json"
-
-
-def best_of(fn, items, repeat: int = 3) -> float:
-    """Best mean time per call (seconds) over ``repeat`` passes through ``items``."""
-    best = float("inf")
-    for _ in range(repeat):
-        start = time.perf_counter()
-        for x in items:
-            fn(x)
-        best = min(best, (time.perf_counter() - start) / len(items))
-    return best
 
 
 def bare_export(q) -> str:

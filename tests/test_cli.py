@@ -74,7 +74,7 @@ def test_fk_rad_and_text(capsys):
         (["arm-angle", *["0"] * 7, "--convention", "kuka"], "invalid choice: 'kuka'"),
         (["fk", *["0"] * 7, "--bogus"], "unrecognized arguments: --bogus"),
         (["classify", "1", "2"], "a pose is 7 joint values q1..q7 in degrees, got 2"),
-        (["classify", *["0"] * 7, "--tol-deg", "-1"], "must be a non-negative number of degrees"),
+        (["classify", *["0"] * 7, "--tol-deg", "-1"], "non-negative number of degrees"),
         (["classify", "--file", "/nonexistent/poses.csv"], "no such file"),
     ],
 )

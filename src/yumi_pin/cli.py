@@ -478,14 +478,19 @@ def _accept_negative_numbers(parser: argparse.ArgumentParser) -> None:
         parser._negative_number_matcher = _NEGATIVE_NUMBER
 
 
-def _tol_deg(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not (math.isfinite(value) and value >= 0):
-        raise argparse.ArgumentTypeError(f"{text!r} must be a non-negative number of degrees")
-    return value
+def _non_negative(unit: str):
+    """An argparse type: a finite number >= 0 of ``unit``."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        if not (math.isfinite(value) and value >= 0):
+            raise argparse.ArgumentTypeError(f"{text!r} must be a finite, non-negative number of {unit}")
+        return value
+
+    return parse
 
 
 def _port(text: str) -> int:
@@ -498,20 +503,10 @@ def _port(text: str) -> int:
     return value
 
 
-def _seconds(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not (math.isfinite(value) and value >= 0):
-        raise argparse.ArgumentTypeError(f"{text!r} must be a finite, non-negative number of seconds")
-    return value
-
-
 def _add_tol(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--tol-deg",
-        type=_tol_deg,
+        type=_non_negative("degrees"),
         default=TOL_DEG,
         metavar="DEG",
         help="singular within this joint-space distance (deg) of an exactly singular pose "
@@ -611,7 +606,9 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="N",
         help="web port of the server, 1-65535 (default: first free from 7000)",
     )
-    p.add_argument("--timeout", type=_seconds, metavar="SECONDS", help="stop serving after this long")
+    p.add_argument(
+        "--timeout", type=_non_negative("seconds"), metavar="SECONDS", help="stop serving after this long"
+    )
     p.set_defaults(func=_cmd_show)
 
     p = sub.add_parser(
