@@ -29,7 +29,7 @@ import tempfile
 import threading
 import warnings
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
 
@@ -483,7 +483,7 @@ def case_scene(
 def _fig2(panel: str) -> Scene:
     case = FIG2[panel]
     s = case_scene(case)
-    return Scene(s.q, f"Fig. 2({panel}): case {case}", s.caption, s.items, s.legend, s.classification)
+    return replace(s, title=f"Fig. 2({panel}): case {case}")
 
 
 def _fig3() -> Scene:
@@ -499,7 +499,7 @@ def _fig3() -> Scene:
     g = arm_angle_geometry(q)
     views = [0.75 * g.e_sw + 0.45 * sign * (g.normal + np.cross(g.e_sw, g.normal)) for sign in (1, -1)]
     view = max(views, key=lambda v: v[2])  # nearly along SW, so the planes fan out from it; from above
-    return Scene(s.q, s.title, s.caption, s.items, s.legend, s.classification, view, zoom=1.8)
+    return replace(s, view=view, zoom=1.8)
 
 
 def _fig4(
