@@ -20,12 +20,13 @@ LAYERS = [
     {"kinematics"},
     {"redundancy"},
     {"singularities"},
+    {"inverse"},
     {"seed"},
     {"viz"},
     {"cli"},
 ]
 #: The analysis: it must not know which arm it analyses.
-ANALYSIS = ("geometry", "kinematics", "redundancy", "singularities")
+ANALYSIS = ("geometry", "kinematics", "redundancy", "singularities", "inverse")
 
 
 def _part(path: Path) -> str:

@@ -19,6 +19,11 @@ __all__ = [
     "GIMBAL_TOL",
     "HELD_STEPS",
     "HELD_WEIGHT",
+    "IK_DUPLICATE_TOL",
+    "IK_EXACT_TOL",
+    "IK_FAMILY_TOL",
+    "IK_GRID_MARGIN",
+    "IK_ROOT_TOL",
     "LOCKED_RATE",
     "MAX_STEP",
     "MODEL_MATCH_TOL",
@@ -168,3 +173,24 @@ GIMBAL_TOL: float = 1e-9
 
 #: An angle within this relative distance of a multiple of 90 deg gets exact cosine and sine.
 RIGHT_ANGLE_RTOL: float = 1e-15
+
+#: Inverse kinematics: every returned solution reproduces the tool0 pose (m, and rad of rotation)
+#: and the arm angle (rad) to this, checked with Pinocchio (the issue's promise: 1e-10).
+IK_EXACT_TOL: float = 1e-10
+
+#: The solver's Newton steps stop once every residual (m, rad) is below this; well inside
+#: IK_EXACT_TOL so that the check with Pinocchio, a different computation, passes with room.
+IK_ROOT_TOL: float = 1e-12
+
+#: Two solutions whose joints agree to this (rad, modulo 2 pi) are one. Distinct solutions of a
+#: pose away from its singular poses are far further apart; Newton's end points agree to ~1e-14.
+IK_DUPLICATE_TOL: float = 1e-7
+
+#: Within the joint limits the (q2, q6) grid covers the limits of q2 and q6 and this much more
+#: (rad), so that a solution at a limit lies inside a cell rather than on the grid's edge.
+IK_GRID_MARGIN: float = math.radians(2.0)
+
+#: A solution whose shoulder (wrist) joint is within this (rad) of 0 is on a continuum: the
+#: counter-rotation of the coincident axes keeps tool0 and the arm angle. Newton lands on the
+#: continuum to ~1e-15; a solution merely near it is an isolated one.
+IK_FAMILY_TOL: float = 1e-9

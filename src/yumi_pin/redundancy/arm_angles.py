@@ -85,10 +85,11 @@ def reference_direction(reference: str | ArrayLike) -> np.ndarray:
         raise ValueError(message) from None
     if v.shape != (3,) or not np.all(np.isfinite(v)):
         raise ValueError(f"a reference direction must be 3 finite numbers, got {reference!r}")
-    norm = np.linalg.norm(v)
-    if norm < 1e-12:
+    scale = float(np.max(np.abs(v)))
+    if scale == 0.0:
         raise ValueError("a reference direction must not be the zero vector")
-    return v / norm
+    v = v / scale  # any non-zero length is a direction; scaling first keeps 1e300 and 1e-300 finite
+    return v / np.linalg.norm(v)
 
 
 def convention_of(convention: str) -> Convention:

@@ -1,0 +1,308 @@
+"""What the inverse-kinematics commands print and draw: millimetres and degrees, like RobotStudio."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from yumi_pin.cli.args import UsageError, fixed
+from yumi_pin.inverse import ArmAngleMap, Escape, IKResult, IKSolution
+from yumi_pin.inverse.rapid import format_jointtarget, format_robtarget, quadrant_matches, robtarget_conf
+from yumi_pin.redundancy import arm_angle
+
+__all__ = [
+    "dumps",
+    "plot_map",
+    "plot_path",
+    "print_escape",
+    "print_map",
+    "print_solutions",
+    "solution_report",
+]
+
+#: How each of :class:`yumi_pin.inverse.Escape`'s motions reads after "escaped by".
+_HOW = {"another solution": "jumping to another solution of the pose", "arm angle": "changing the arm angle"}
+
+
+def dumps(report: dict) -> str:
+    """``report`` as one line of strict JSON: a NaN or infinite number (a distance to a singular pose
+    the search did not find, say) is null, not ``NaN``/``Infinity``, which JSON parsers reject."""
+
+    def finite(x):
+        if isinstance(x, float):
+            return x if math.isfinite(x) else None
+        if isinstance(x, dict):
+            return {k: finite(v) for k, v in x.items()}
+        if isinstance(x, list | tuple):
+            return [finite(v) for v in x]
+        return x
+
+    return json.dumps(finite(report), allow_nan=False)
+
+
+def _away(d: float) -> str:
+    """The distance ``d`` (rad) to the nearest singular pose, in words."""
+    if math.isfinite(d):
+        return f"{math.degrees(d):.2f} deg from the nearest singular pose"
+    return "clear of singular poses (the search for the nearest one found none)"
+
+
+def _deg(values) -> str:
+    return "  ".join(f"{round(float(v), 4) + 0.0:9.4f}" for v in np.degrees(values))  # no "-0.0000"
+
+
+def _rapid(q: np.ndarray, pose: np.ndarray, label) -> tuple[str, str]:
+    """The robtarget (RobotStudio's arm angle in eax_a, reference z) and jointtarget of q."""
+    return (
+        format_robtarget(pose, arm_angle(q), robtarget_conf(q, label), digits=6),
+        format_jointtarget(q, digits=6),
+    )
+
+
+def solution_report(s: IKSolution, pose: np.ndarray, conf=None) -> dict:
+    """One solution as plain numbers: degrees, millimetres, the RAPID texts; with a robtarget's
+    ``conf``, the representatives in its quadrants."""
+    robtarget, jointtarget = _rapid(s.q, pose, s.config)
+    extra = (
+        {}
+        if conf is None
+        else {"in_robtarget_quadrants_deg": [np.degrees(h).tolist() for h in quadrant_matches_of(s, conf)]}
+    )
+    return {
+        **extra,
+        "q_deg": np.degrees(s.q).tolist(),
+        "alternatives_deg": np.degrees(s.alternatives).tolist(),
+        "config": list(s.config),
+        "within_limits": s.within_limits,
+        "arm_angle_deg": math.degrees(s.arm_angle),
+        "position_error_mm": s.position_error * 1e3,
+        "rotation_error_deg": math.degrees(s.rotation_error),
+        "margin_deg": math.degrees(s.margin),
+        "singular_distance_deg": math.degrees(s.singular_distance),
+        "algorithmic": [str(n) for n in s.algorithmic.names],
+        "robtarget": robtarget,
+        "jointtarget": jointtarget,
+    }
+
+
+def quadrant_matches_of(s: IKSolution, conf) -> list[np.ndarray]:
+    """The solution's representatives (within the limits, else q) whose axes 1, 4, 6 lie in the
+    quadrants cf1, cf4, cf6 of a robtarget: ABB's documented meaning, read, never used to choose."""
+    reps = s.alternatives if len(s.alternatives) else s.q[None, :]
+    return [r for r in reps if quadrant_matches(r, conf)]
+
+
+def print_solutions(result: IKResult, pose: np.ndarray, rapid: bool, conf=None) -> None:
+    where = "within the joint limits" if result.within_limits else "with or without the joint limits"
+    print(
+        f"arm angle {fixed(math.degrees(result.arm_angle))} deg ({result.convention} convention, "
+        f"reference {result.reference}); {len(result)} solution(s) {where}"
+        + (f" with configuration {result.config}" if result.config else "")
+    )
+    if not len(result):
+        print(f"no solution: {result.reason}")
+        return
+    print("config (s2, s6, sdet)   q1..q7 (deg)" + " " * 58 + "margin  to singular (deg)")
+    for s in result:
+        flags = [] if s.within_limits else ["outside the limits"]
+        if s.algorithmic.names:
+            flags.append("algorithmic singularity: " + ", ".join(str(n) for n in s.algorithmic.names))
+        if len(s.alternatives) > 1:
+            flags.append(f"{len(s.alternatives)} representatives within the limits (q5, q7 +-360)")
+        if conf is not None:
+            hits = quadrant_matches_of(s, conf)
+            if not hits:
+                flags.append("no representative in the robtarget's quadrants cf1, cf4, cf6")
+            elif not any(np.allclose(h, s.q) for h in hits):
+                flags.append(
+                    "in the robtarget's quadrants as q = " + " ".join(f"{v:.4f}" for v in np.degrees(hits[0]))
+                )
+            else:
+                flags.append("in the robtarget's quadrants cf1, cf4, cf6")
+        print(
+            f"{s.config!s:<23} {_deg(s.q)}  {math.degrees(s.margin):7.2f}  "
+            f"{math.degrees(s.singular_distance):7.2f}" + (f"   [{'; '.join(flags)}]" if flags else "")
+        )
+        if rapid:
+            robtarget, jointtarget = _rapid(s.q, pose, s.config)
+            print(f"    robtarget   {robtarget}\n    jointtarget {jointtarget}")
+    worst = max(max(s.position_error for s in result), 0.0)
+    print(f"every solution reproduces tool0 to {worst * 1e3:.1e} mm and the arm angle to 1e-10 rad or better")
+
+
+def _map_report(m: ArmAngleMap, best) -> dict:
+    return {
+        "convention": m.convention,
+        "within_limits_only": m.within_limits,
+        "step_deg": math.degrees(m.step),
+        "intervals": [
+            {
+                "config": list(i.config),
+                "start_deg": math.degrees(i.start),
+                "end_deg": math.degrees(i.end),
+                "full_circle": i.full,
+                "min_margin_deg": math.degrees(i.min_margin),
+                "min_singular_distance_deg": None
+                if math.isnan(i.min_singular_distance)
+                else math.degrees(i.min_singular_distance),
+            }
+            for i in m.intervals
+        ],
+        "best": [
+            {
+                "config": list(b.solution.config),
+                "arm_angle_deg": math.degrees(b.arm_angle),
+                "criterion_deg": math.degrees(b.criterion),
+                "q_deg": np.degrees(b.solution.q).tolist(),
+            }
+            for b in (best or [])
+            if b is not None
+        ],
+    }
+
+
+def print_map(m: ArmAngleMap, as_json: bool, best) -> None:
+    report = _map_report(m, best)
+    if as_json:
+        print(dumps(report))
+        return
+    where = "within the joint limits" if m.within_limits else "with or without the joint limits"
+    print(
+        f"arm angles (deg, {m.convention} convention) with a solution {where}, "
+        f"swept every {fixed(math.degrees(m.step), 2)} deg:"
+    )
+    if not m.intervals:
+        print("  none: the pose has no solution at any arm angle")
+    print("  config (s2, s6, sdet)   from (deg)   to (deg)   min margin   min to singular (deg)")
+    for i, r in zip(m.intervals, report["intervals"], strict=True):
+        span = "   the whole circle    " if i.full else f"{r['start_deg']:10.3f}  {r['end_deg']:10.3f}"
+        dist = "n/a" if r["min_singular_distance_deg"] is None else f"{r['min_singular_distance_deg']:.2f}"
+        print(f"  {i.config!s:<23} {span}   {r['min_margin_deg']:9.2f}   {dist:>10}")
+    found = [b for b in best or [] if b is not None]
+    for b, r in zip(found, report["best"], strict=True):
+        print(
+            f"best arm angle of {b.solution.config!s}: {r['arm_angle_deg']:.3f} deg "
+            f"(min of margin and distance to singular {r['criterion_deg']:.2f} deg), "
+            f"q = {_deg(b.solution.q)}"
+        )
+
+
+def plot_path(path: str) -> Path:
+    """``--plot``'s file name, checked (a .png, .svg or .pdf name; matplotlib installed)."""
+    if not path.strip():
+        raise UsageError("--plot needs a file name (.png, .svg or .pdf)")
+    out = Path(path)
+    if out.suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise UsageError(f"--plot {path!r}: use a .png, .svg or .pdf file name")
+    if importlib.util.find_spec("matplotlib") is None:
+        raise UsageError("--plot needs matplotlib: pip install 'yumi-pin[plot]'")
+    return out
+
+
+def plot_map(m: ArmAngleMap, path: str, best=None) -> None:
+    """Draw ``m``: arm angle on the x axis, one band per configuration, coloured by
+    min(joint-limit margin, distance to a singular pose) along it."""
+    out = plot_path(path)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    labels = list(m.configs)
+    fig, ax = plt.subplots(figsize=(9, 1.0 + 0.45 * max(1, len(labels))))
+    norm = plt.Normalize(
+        0,
+        max(
+            [
+                math.degrees(
+                    min(s.margin, s.singular_distance if math.isfinite(s.singular_distance) else s.margin)
+                )
+                for s in m.samples
+            ]
+            or [1]
+        ),
+    )
+    cmap = plt.get_cmap("viridis")
+    for row, label in enumerate(labels):
+        for i in (i for i in m.intervals if i.config == label):
+            lo, hi = (-180.0, 180.0) if i.full else (math.degrees(i.start), math.degrees(i.end))
+            for a, b in ((lo, hi),) if hi <= 180 else ((lo, 180.0), (-180.0, hi - 360)):
+                ax.barh(row, b - a, left=a, height=0.6, color="0.85", edgecolor="0.4")
+        pts = [s for s in m.samples if s.config == label]
+        c = [
+            math.degrees(
+                min(s.margin, s.singular_distance) if math.isfinite(s.singular_distance) else s.margin
+            )
+            for s in pts
+        ]
+        ax.scatter(
+            [math.degrees(s.arm_angle) for s in pts],
+            [row] * len(pts),
+            c=c,
+            cmap=cmap,
+            norm=norm,
+            s=14,
+            zorder=3,
+        )
+    for b in best or []:
+        if b is not None:
+            ax.plot(math.degrees(b.arm_angle), labels.index(b.solution.config), "r*", ms=12, zorder=4)
+    ax.set_yticks(range(len(labels)), [str(lab) for lab in labels])
+    ax.set_xlim(-180, 180)
+    ax.set_xticks(range(-180, 181, 45))
+    ax.set_xlabel(f"arm angle (deg, {m.convention} convention)")
+    ax.set_ylabel("configuration (s2, s6, sdet)")
+    fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax, label="min(margin, to singular) (deg)")
+    ax.set_title("arm angles with a solution" + (" within the joint limits" if m.within_limits else ""))
+    fig.tight_layout()
+    try:
+        fig.savefig(out)
+    except OSError as exc:
+        raise UsageError(f"--plot {path}: cannot write ({exc.strerror or exc})") from None
+    finally:
+        plt.close(fig)
+    print(f"wrote {out}", file=sys.stderr)  # stdout stays the map (JSON with --json)
+
+
+def print_escape(e: Escape, as_json: bool, rapid: bool) -> None:
+    report = {
+        "start_deg": np.degrees(e.start).tolist(),
+        "q_deg": np.degrees(e.q).tolist(),
+        "escaped": e.escaped,
+        "motion": e.motion,
+        "joint_motion_deg": math.degrees(e.joint_motion),
+        "singular_distance_deg": math.degrees(e.singular_distance),
+        "clearance_deg": math.degrees(e.clearance),
+        "category": e.category,
+        "pose_error": e.pose_error,
+        "reason": e.reason,
+        "attempts_deg": {k: None if v is None else math.degrees(v) for k, v in e.attempts.items()},
+        "jointtarget": format_jointtarget(e.q, digits=6),
+    }
+    if as_json:
+        print(dumps(report))
+        return
+    print(f"start (deg):  {_deg(e.start)}   category {e.category or 'none'}")
+    if e.motion is None and e.escaped:
+        print(f"already {_away(e.singular_distance)}: nothing to do")
+    elif e.escaped:
+        how = _HOW.get(e.motion, f"the {e.motion}")
+        print(f"escaped by {how}: {math.degrees(e.joint_motion):.3f} deg of joint motion")
+        print(f"q (deg):      {_deg(e.q)}")
+        print(f"now {_away(e.singular_distance)}; tool0 held to {e.pose_error:.1e} (m + rad)")
+    else:
+        print(f"cannot be escaped: {e.reason}")
+    if e.reason and e.escaped:
+        print(f"note: {e.reason}")
+    for k, v in e.attempts.items():
+        print(
+            f"  {k}: "
+            + ("does not reach the clearance" if v is None else f"{math.degrees(v):.3f} deg of joint motion")
+        )
+    if rapid:
+        print(f"jointtarget {report['jointtarget']}")

@@ -1,0 +1,154 @@
+"""The answers of :func:`yumi_pin.ik`: one solution, and the sequence of them with what was asked.
+
+Radians and metres, joints in the seed's order, tool0 in the base frame.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+from yumi_pin.arms import Arm
+from yumi_pin.immutable import read_only
+from yumi_pin.singularities import (
+    AlgorithmicSingularities,
+    ConfigLabel,
+    algorithmic_singularities,
+    nearest_singular,
+)
+from yumi_pin.vocabulary import Convention
+
+__all__ = ["IKResult", "IKSolution"]
+
+
+@dataclass(frozen=True, eq=False)
+class IKSolution:
+    """One solution of :func:`ik`.
+
+    ``q`` (7,) radians, seed order: the representative of the solution within the joint limits
+    with the smallest joint values (each joint is a whole turn from another representative where
+    its limits span more than 360 deg, YuMi's joints 5 and 7); outside the limits, every joint
+    wrapped to (-pi, pi]. ``alternatives`` (m, 7): every representative within the limits (q among
+    them; empty outside). ``config``: the configuration label (s2, s6, sdet). ``position_error``
+    (m) and ``rotation_error`` (rad): tool0 pose residuals, from Pinocchio; ``arm_angle_error``
+    (rad). ``algorithmic`` (computed on first use): the algorithmic singularities at q, in the arm
+    angle's ``convention`` and ``reference`` (they say so when the solution is at one).
+    ``margin``: :func:`joint_margin` (rad). ``family``: at an algorithmic singularity (YuMi: q2 = 0 or
+    q6 = 0) the pairs of coincident axes (a, b) along which the solutions form a continuum
+    (``q_a + t, q_b - t`` keep tool0 and the arm angle for every t); q is then the member with the
+    largest joint-limit margin, and the solution stands for the whole continuum.
+    ``singular_distance`` (rad, computed on first use: a few ms): the joint-space distance to the
+    nearest singular pose (:func:`yumi_pin.nearest_singular`).
+    """
+
+    q: np.ndarray
+    alternatives: np.ndarray
+    config: ConfigLabel
+    within_limits: bool
+    arm_angle: float
+    position_error: float
+    rotation_error: float
+    arm_angle_error: float
+    margin: float
+    family: tuple[tuple[int, int], ...] = ()
+    convention: Convention = Convention.ABB
+    reference: str | tuple[float, ...] = "z"
+    arm: Arm | None = field(default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "q", read_only(self.q))
+        object.__setattr__(self, "alternatives", read_only(self.alternatives))
+
+    @cached_property
+    def algorithmic(self) -> AlgorithmicSingularities:
+        """The algorithmic singularities at q (:func:`yumi_pin.algorithmic_singularities`, the arm
+        angle's convention and reference); computed on first use."""
+        return algorithmic_singularities(self.q, self.convention, self.reference, arm=self.arm)
+
+    @cached_property
+    def singular_distance(self) -> float:
+        """Joint-space distance (rad) to the nearest singular pose found from q; NaN if none found."""
+        p = nearest_singular(self.q, arm=self.arm)
+        return p.distance if p.converged or p.stalled else math.nan
+
+    @property
+    def q_deg(self) -> np.ndarray:
+        return np.degrees(self.q)
+
+    def to_dict(self, singular_distance: bool = True) -> dict:
+        """Plain numbers for JSON (radians, metres); ``singular_distance`` costs a few ms."""
+        out = {
+            "q": self.q.tolist(),
+            "alternatives": self.alternatives.tolist(),
+            "config": list(self.config),
+            "within_limits": self.within_limits,
+            "arm_angle": self.arm_angle,
+            "position_error": self.position_error,
+            "rotation_error": self.rotation_error,
+            "arm_angle_error": self.arm_angle_error,
+            "algorithmic": list(self.algorithmic.names),
+            "margin": self.margin,
+        }
+        if singular_distance:
+            out["singular_distance"] = self.singular_distance
+        return out
+
+
+@dataclass(frozen=True, eq=False)
+class IKResult(Sequence):
+    """The solutions of :func:`ik` (a sequence of :class:`IKSolution`), and what was asked.
+
+    ``reason`` says why there are none (out of reach, or no solution at this arm angle), and
+    ``nearest_arm_angle`` (rad) is then the nearest arm angle with a solution of the asked
+    configuration (within the limits if asked), or None. Both are worked out on first use.
+    """
+
+    solutions: tuple[IKSolution, ...]
+    pose: np.ndarray
+    arm_angle: float
+    convention: Convention
+    reference: str | tuple[float, ...]
+    within_limits: bool
+    config: ConfigLabel | None
+    _problem: object = field(default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "pose", read_only(self.pose))
+
+    @cached_property
+    def _why(self) -> tuple[str | None, float | None]:
+        if self.solutions or self._problem is None:
+            return None, None
+        from yumi_pin.inverse.maps import nearest_feasible  # the map needs the solver
+
+        return nearest_feasible(*self._problem)
+
+    @property
+    def reason(self) -> str | None:
+        """Why there is no solution (None if there are); computed on first use, by walking the arm
+        angle out both ways to the nearest one with a solution (up to a second or so)."""
+        return self._why[0]
+
+    @property
+    def nearest_arm_angle(self) -> float | None:
+        """With no solution: the nearest arm angle (rad) with one (of the asked configuration, within
+        the limits if asked), or None if there is none. Computed with :attr:`reason`."""
+        return self._why[1]
+
+    def __len__(self) -> int:
+        return len(self.solutions)
+
+    def __getitem__(self, i):  # type: ignore[override]
+        return self.solutions[i]
+
+    def __iter__(self) -> Iterator[IKSolution]:
+        return iter(self.solutions)
+
+    @property
+    def q(self) -> np.ndarray:
+        """(n, 7): the solutions' joint values."""
+        return np.array([s.q for s in self.solutions]).reshape(-1, 7)
