@@ -138,13 +138,7 @@ def _add_pose_options(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--config", nargs="+", metavar="S", help="configuration label s2 s6 sdet, each + or -")
     p.add_argument("--all", action="store_true", help="also the solutions outside the joint limits")
-    p.add_argument(
-        "--convention",
-        choices=[str(c) for c in CONVENTIONS],
-        default="abb",
-        help="arm-angle convention: abb (RobotStudio, default) or seed (its Eq. 14)",
-    )
-    add_reference(p)
+    _add_arm_angle_options(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -257,6 +251,17 @@ def _cmd_escape(args: argparse.Namespace) -> int:
     return 0 if e.escaped else 1
 
 
+def _add_arm_angle_options(p: argparse.ArgumentParser) -> None:
+    """``--convention`` and ``--reference`` of the arm angle."""
+    p.add_argument(
+        "--convention",
+        choices=[str(c) for c in CONVENTIONS],
+        default="abb",
+        help="arm-angle convention: abb (RobotStudio, default) or seed (its Eq. 14)",
+    )
+    add_reference(p)
+
+
 def add_commands(sub: argparse._SubParsersAction) -> None:
     """Register ``ik``, ``arm-angles`` and ``escape``."""
     p = sub.add_parser(
@@ -300,13 +305,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--jointtarget", metavar="TEXT", help="the joint position as a RAPID jointtarget")
     p.add_argument("--clearance", default="5", metavar="DEG", help="distance to reach (deg, default 5)")
     p.add_argument("--no-jump", action="store_true", help="do not look for another solution of the pose")
-    p.add_argument(
-        "--convention",
-        choices=[str(c) for c in CONVENTIONS],
-        default="abb",
-        help="the arm angle followed: abb (default) or seed",
-    )
-    add_reference(p)
+    _add_arm_angle_options(p)
     p.add_argument("--rapid", action="store_true", help="print the result as a jointtarget too")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_escape)
