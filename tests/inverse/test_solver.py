@@ -274,3 +274,29 @@ def test_an_arm_of_another_kind_is_refused():
     )
     with pytest.raises(ValueError, match="7"):
         yumi_pin.ik(np.eye(4), 0.0, arm=six)
+
+
+def many_solutions() -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    path = DATA.parent / "ik_many_solutions.csv"
+    rows = list(csv.DictReader(line for line in path.open(encoding="utf-8") if not line.startswith("#")))
+    out: dict[int, tuple[list, list]] = {}
+    for r in rows:
+        given, published = out.setdefault(int(r["example"]), ([], []))
+        (given if r["kind"] == "given" else published).append([float(r[f"q{i}"]) for i in range(1, 8)])
+    return {k: (np.array(g[0]), np.array(p)) for k, (g, p) in out.items()}
+
+
+@pytest.mark.parametrize(
+    ("example", "ours"),
+    # 13: one solution more than the published 13; 11: two published solutions 1.2e-5 rad apart are one
+    [(11, 10), (12, 12), (13, 14), (14, 14)],
+)
+def test_elias_and_wen_s_poses_with_many_solutions(example, ours):
+    q, published = many_solutions()[example]
+    pose, psi = yumi_pin.fk(q), yumi_pin.arm_angle(q)
+    result = yumi_pin.ik(pose, psi, within_limits=False)
+    check_exact(result, pose, psi)
+    assert len(result) == ours
+    assert len(matches(result, q)) == 1
+    for p in published:  # every published solution is one of ours, to their 1e-6-rad polish
+        assert len(matches(result, p, 2e-5)) == 1
