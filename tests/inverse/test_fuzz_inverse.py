@@ -12,20 +12,14 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin
+from test_fuzz_api import anything
 
 # derandomize: the same examples every run, so CI cannot land or fail on luck
 FUZZ = settings(
     max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
 )
 
-junk = st.one_of(
-    st.none(),
-    st.booleans(),
-    st.integers(-(10**20), 10**20),
-    st.floats(allow_nan=True, allow_infinity=True),
-    st.text(max_size=5),
-    st.lists(st.floats(allow_nan=True, allow_infinity=True), max_size=5),
-)
+junk = anything  # the API fuzz's values of every kind
 angle = st.floats(-4.0, 4.0, allow_nan=False)
 joints = st.lists(st.floats(-3.2, 3.2, allow_nan=False), min_size=7, max_size=7)
 position = st.lists(st.floats(-1e6, 1e6, allow_nan=False), min_size=3, max_size=3)
