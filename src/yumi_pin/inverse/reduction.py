@@ -184,7 +184,7 @@ def psi_of(t: Target, h4: np.ndarray) -> np.ndarray:
     (:func:`yumi_pin.arm_angle`'s formulas with S and W fixed by the pose)."""
     if t.seed:
         sign = np.sign(h4 @ t.reference)
-        return np.arctan2(sign * np.linalg.norm(np.cross(t.a2, h4), axis=1), h4 @ t.a2)
+        return np.arctan2(sign * np.linalg.norm(np.cross(t.a2, h4), axis=-1), h4 @ t.a2)
     return np.arctan2(h4 @ t.a1, h4 @ t.a2)
 
 
@@ -205,10 +205,12 @@ def evaluate(
 ) -> dict:
     """For each (q2, q6, branch) the other joints in closed form and the residuals.
 
-    ``q2``, ``q6`` (N,) radians, ``branch`` (N,) integers 0..3 (:data:`BRANCHES`). Returns a dict
-    of arrays: ``q`` (N, 7), ``r1`` (rad), ``h4`` (N, 3), ``excess`` (N,): how far the argument of
-    an acos is beyond +-1 (0 where both have solutions; the acos is then clipped, which continues
-    the branch past its fold), ``valid`` (N,) bool (``excess == 0`` and no step degenerate);
+    ``q2``, ``q6`` radians and ``branch`` integers 0..3 (:data:`BRANCHES`), arrays that broadcast
+    together (N,) or, for a grid, (1, n2, 1), (1, 1, n6), (4, 1, 1): what depends on q2 or q6 alone is
+    then computed once per grid line. Returns a dict of arrays of the broadcast shape S: ``q``
+    (S, 7), ``r1`` (rad), ``h4`` (S, 3), ``excess`` (S): how far the argument of an acos is beyond
+    +-1 (0 where both have solutions; the acos is then clipped, which continues the branch past its
+    fold), ``valid`` (S) bool (``excess == 0`` and no step degenerate);
     ``q`` is left out unless ``joints``. Elementwise arithmetic on components throughout: stacked
     3x3 products are far slower in numpy.
     """
@@ -277,11 +279,17 @@ def evaluate(
     excess = np.fmax(np.fmax(np.abs(k4) - 1.0, np.abs(k3) - 1.0), 0.0)
     valid = np.isfinite(excess) & (np.hypot(v[0], v[1]) > 1e-12)
     excess = np.where(valid, excess, np.inf)
-    out = {"r1": r1, "h4": np.stack(h4, axis=1), "excess": excess, "valid": valid & (excess == 0)}
+    shape = np.broadcast_shapes(np.shape(q2), np.shape(q6), np.shape(branch))
+    out = {
+        "r1": np.broadcast_to(r1, shape),
+        "h4": np.stack([np.broadcast_to(c, shape) for c in h4], axis=-1),
+        "excess": np.broadcast_to(excess, shape),
+        "valid": np.broadcast_to(valid & (excess == 0), shape),
+    }
     if joints:
         th5 = np.arctan2(m12, m02) - np.arctan2(k12, k02)
         th7 = np.arctan2(k21, k20) - np.arctan2(m21, m20)
-        thetas = np.stack([th1, th2, th3, th4, th5, th6, th7], axis=1)
+        thetas = np.stack([np.broadcast_to(x, shape) for x in (th1, th2, th3, th4, th5, th6, th7)], axis=-1)
         q = thetas - np.array([row.theta_offset for row in r])
         out["q"] = (q + np.pi) % (2 * np.pi) - np.pi
     return out

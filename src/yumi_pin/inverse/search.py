@@ -54,8 +54,9 @@ WINDOW_SLACK = 0.3
 #: After Newton step k, starts with a residual (m, rad) above PRUNE[k][0] are dropped, and starts
 #: that have met to PRUNE[k][1] (rad, each joint) go on as one. Newton converges quadratically, so
 #: starts bound for one root agree more closely each step; a start still far off after a step or
-#: two is bound for none.
-PRUNE = {1: (0.1, 1e-3), 4: (0.1, 1e-3)}
+#: two is bound for none. Before the first step (k = 0): the start nearest each root had a residual
+#: of at most 0.32 over 60 random poses and 0.23 over 60 near-singular ones; 1.0 drops ~40 %.
+PRUNE = {0: (1.0, 1e-9), 1: (0.1, 1e-3), 4: (0.1, 1e-3)}
 FOLD_BOUND = 0.5
 #: Safety factor on the slopes seen on the grid for the exclusion test.
 SLOPE_SAFETY = 1.5
@@ -101,9 +102,9 @@ def grid(
     """Evaluate the reduction on the grid over ``q2_range`` x ``q6_range`` (radians). ``window``
     (lower, upper), rad: Newton drops starts that are far outside it after its first step."""
     q2, q6 = _axis(*q2_range), _axis(*q6_range)
-    b, a2, a6 = np.meshgrid(np.arange(4), q2, q6, indexing="ij")
-    out = evaluate(s, t, a2.ravel(), a6.ravel(), b.ravel(), joints=False)
-    shape = b.shape
+    b = np.arange(4)[:, None, None]
+    out = evaluate(s, t, q2[None, :, None], q6[None, None, :], b, joints=False)
+    shape = (4, len(q2), len(q6))
     psi = psi_of(t, out["h4"])
     return Grid(
         s,
@@ -153,14 +154,15 @@ def roots(g: Grid, pose: np.ndarray, psi_target: float) -> np.ndarray:
     r2 = np.where(finite & (np.abs(r2) <= math.pi / 2), r2, np.nan)  # no candidate where r2 wraps
     r1 = np.where(finite, g.r1, np.nan)
     excess = np.where(finite, g.excess, np.nan)
-    cand = _possible(r1, h2, h6) & _possible(r2, h2, h6) & _possible(excess, h2, h6, nonnegative=True)
+    r1_possible = _possible(r1, h2, h6)
+    cand = r1_possible & _possible(r2, h2, h6) & _possible(excess, h2, h6, nonnegative=True)
     # a cell across a fold of its branch (solutions at some corners, none at others): r2 runs like
     # a square root up to the fold and is clipped past it, so a root can sit in a strip thinner
     # than the cell; test r2 there with the clipped corners too (a continuous extension)
     feasible = _corners(np.nan_to_num(excess, nan=np.inf) == 0)
     fold = feasible.any(axis=0) & ~feasible.all(axis=0)
     r2_all = np.where(finite, wrap(g.psi - psi_target), np.nan)
-    cand |= fold & _possible(r1, h2, h6) & _possible(r2_all, h2, h6)
+    cand |= fold & r1_possible & _possible(r2_all, h2, h6)
     b, i, j = np.nonzero(cand)
     if b.size == 0:
         return np.zeros((0, 7))
