@@ -30,10 +30,6 @@ from yumi_pin.redundancy import CONVENTIONS
 
 __all__ = ["add_commands"]
 
-#: Positions (m) farther than this from the base are moved in along their direction to it: the answer is
-#: the same (out of reach; YuMi reaches ~0.6 m), and the solver's norms overflow from ~1e154 m.
-FAR = 1e6
-
 
 def _numbers(values, n: int, option: str, unit: str) -> np.ndarray:
     if values is None:
@@ -55,15 +51,6 @@ def _numbers(values, n: int, option: str, unit: str) -> np.ndarray:
 def _pose(args: argparse.Namespace) -> tuple[np.ndarray, float | None]:
     """tool0 (4x4, metres) from --xyz with --rpy or --quat, or --robtarget; and the robtarget's arm
     angle (rad) if it has one."""
-    pose, psi = _typed_pose(args)
-    far = float(np.max(np.abs(pose[:3, 3])))
-    if far > FAR:  # scaled by the largest component first: its norm would overflow
-        p = pose[:3, 3] / far
-        pose[:3, 3] = p / np.linalg.norm(p) * FAR
-    return pose, psi
-
-
-def _typed_pose(args: argparse.Namespace) -> tuple[np.ndarray, float | None]:
     if args.xyz is not None and args.robtarget is not None:
         raise UsageError("give the pose as --xyz X Y Z (mm) or as --robtarget, not both")
     if args.xyz is None and args.robtarget is None:
@@ -108,13 +95,6 @@ def _arm_angle(args: argparse.Namespace, from_target: float | None) -> float:
     raise UsageError("give --arm-angle DEG (or a robtarget whose eax_a holds it)")
 
 
-def _reference(text: str) -> str | np.ndarray:
-    """--reference, a vector scaled so its largest component is 1: its norm then neither overflows
-    (1e300,1e300,0) nor falls below the library's zero-vector test (1e-13,0,0)."""
-    reference = parse_reference(text)
-    return reference if isinstance(reference, str) else reference / np.max(np.abs(reference))
-
-
 def _config(values) -> tuple[int, int, int] | None:
     if values is None:
         return None
@@ -146,7 +126,7 @@ def _cmd_ik(args: argparse.Namespace) -> int:
     pose, from_target = _pose(args)
     psi = _arm_angle(args, from_target)
     config = _config(args.config)
-    reference = _reference(args.reference)
+    reference = parse_reference(args.reference)
     try:
         result = ik(pose, psi, args.convention, reference, within_limits=not args.all, config=config)
     except RepresentationSingularityError as exc:
@@ -176,7 +156,7 @@ def _cmd_ik(args: argparse.Namespace) -> int:
 def _cmd_arm_angles(args: argparse.Namespace) -> int:
     pose, _ = _pose(args)
     config = _config(args.config)
-    reference = _reference(args.reference)
+    reference = parse_reference(args.reference)
     step = _numbers([args.step], 1, "--step", "degrees")[0]
     if not 0.05 <= step <= 45:
         raise UsageError(f"--step must be between 0.05 and 45 degrees, got {args.step}")
@@ -242,7 +222,7 @@ def _cmd_escape(args: argparse.Namespace) -> int:
             q,
             math.radians(clearance),
             args.convention,
-            _reference(args.reference),
+            parse_reference(args.reference),
             other_solutions=not args.no_jump,
         )
     except ValueError as exc:

@@ -279,14 +279,3 @@ def polish(
         step *= np.where(big > MAX_STEP, MAX_STEP / np.maximum(big, 1e-300), 1.0)[:, None]
         q, prev = (q + step)[~bad], size[~bad]
     return np.concatenate(done) if done else np.zeros((0, 7))
-
-
-def _unique_rows(q: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
-    """The rows of ``q`` (N, 7) that differ (modulo 2 pi, by more than ``tol`` rad in some joint)
-    from every earlier row, and their indices."""
-    keep: list[int] = []
-    for i in range(len(q)):
-        if not keep or np.min(np.max(np.abs(wrap(q[keep] - q[i])), axis=1)) > tol:
-            keep.append(i)
-    idx = np.array(keep, dtype=int)
-    return q[idx], idx
