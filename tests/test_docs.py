@@ -87,6 +87,10 @@ def test_classification_page_and_readme_match_the_code():
     assert _page_module("classification_page").stale() == []
 
 
+def test_batch_page_and_readme_match_the_code_and_the_benchmark():
+    assert _page_module("batch_page").stale() == []
+
+
 def test_readme_python_example_runs(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # the examples write files
     text = (REPO / "README.md").read_text(encoding="utf-8")

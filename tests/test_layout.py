@@ -21,12 +21,13 @@ LAYERS = [
     {"redundancy"},
     {"singularities"},
     {"inverse"},
+    {"batch"},
     {"seed"},
     {"viz"},
     {"cli"},
 ]
 #: The analysis: it must not know which arm it analyses.
-ANALYSIS = ("geometry", "kinematics", "redundancy", "singularities", "inverse")
+ANALYSIS = ("geometry", "kinematics", "redundancy", "singularities", "inverse", "batch")
 
 
 def _part(path: Path) -> str:

@@ -10,7 +10,8 @@ The building blocks live in subpackages, by concern, and data flows down this li
 :mod:`yumi_pin.kinematics` (model, State, frames, Jacobians), :mod:`yumi_pin.redundancy` (arm angle,
 self-motion), :mod:`yumi_pin.singularities` (circuits, cases, nearest pose, classification,
 algorithmic singularities, configuration labels), :mod:`yumi_pin.inverse` (inverse kinematics,
-the arm-angle map, escape, RAPID), :mod:`yumi_pin.seed` (the paper's examples and tables),
+the arm-angle map, escape, RAPID), :mod:`yumi_pin.batch` (many poses: screening, batch
+classification, paths, Dask), :mod:`yumi_pin.seed` (the paper's examples and tables),
 :mod:`yumi_pin.viz` and :mod:`yumi_pin.cli`. See ``docs/architecture.md``.
 """
 
@@ -22,6 +23,7 @@ except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0+unknown"
 
 from yumi_pin.arms import YUMI, Arm, DHRow, Joint, urdf_string, write_urdf
+from yumi_pin.batch import BatchClassification, PathReport, check_path, classify_batch, clearance, screen
 from yumi_pin.errors import (
     AlgorithmicSingularityError,
     ArmAngleError,
@@ -116,6 +118,7 @@ __all__ = [
     "ArmAngleInterval",
     "ArmAngleMap",
     "ArmMismatchError",
+    "BatchClassification",
     "BestArmAngle",
     "Classification",
     "ConfigLabel",
@@ -130,6 +133,7 @@ __all__ = [
     "Line",
     "LineRelation",
     "PaperExample",
+    "PathReport",
     "Plane",
     "RapidError",
     "Reference",
@@ -151,8 +155,11 @@ __all__ = [
     "augmented_jacobian",
     "best_arm_angle",
     "build_model",
+    "check_path",
     "circuits",
     "classify",
+    "classify_batch",
+    "clearance",
     "config_label",
     "describe",
     "dh_frames",
@@ -181,6 +188,7 @@ __all__ = [
     "parse_jointtarget",
     "parse_robtarget",
     "representation_measure",
+    "screen",
     "seed_screws",
     "self_motion",
     "singular_value_ratio",

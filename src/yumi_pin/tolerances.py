@@ -37,6 +37,7 @@ __all__ = [
     "RELATION_RTOL",
     "REPRESENTATION_TOL",
     "RIGHT_ANGLE_RTOL",
+    "ROUNDING_ALLOWANCE",
     "SEED_SIGN_TOL",
     "SINGULAR_F_TOL",
     "STALL_F_TOL",
@@ -194,3 +195,9 @@ IK_GRID_MARGIN: float = math.radians(2.0)
 #: counter-rotation of the coincident axes keeps tool0 and the arm angle. Newton lands on the
 #: continuum to ~1e-15; a solution merely near it is an isolated one.
 IK_FAMILY_TOL: float = 1e-9
+
+#: Screening (:mod:`yumi_pin.batch`): the allowance, relative to tr(G), for the rounding of the
+#: smallest eigenvalue of the Gram matrix G = S S^T computed by forming G and factorising it
+#: (backward error a few n u |G|, u = 1.1e-16, n = 6). Added to the squared threshold, so that
+#: rounding never clears a pose the exact arithmetic would flag.
+ROUNDING_ALLOWANCE: float = 1e-13

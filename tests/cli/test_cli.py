@@ -275,8 +275,11 @@ def test_classify_bad_files_name_the_line(capsys, tmp_path, content, message):
     path = tmp_path / "bad.csv"
     path.write_text(content)
     code, out, err = run(capsys, "classify", "--file", str(path))
-    assert code == 2 and out == ""
+    assert code == 2
     assert message in err and "Traceback" not in err and err.count("\n") == 1
+    # the rows before the bad one are classified and written (streamed), none after it
+    good = content.count("1,2,3,4,5,6,7\n")
+    assert out.count("line ") == good
 
 
 def test_classify_csv_from_a_spreadsheet(capsys, tmp_path):

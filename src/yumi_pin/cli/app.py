@@ -13,7 +13,7 @@ import sys
 from collections.abc import Sequence
 
 from yumi_pin import __version__
-from yumi_pin.cli import inverse, kinematics, model, singularities, viz
+from yumi_pin.cli import batch, inverse, kinematics, model, singularities, viz
 from yumi_pin.cli.args import Parser, UsageError
 
 __all__ = ["build_parser", "main"]
@@ -32,6 +32,7 @@ def build_parser() -> argparse.ArgumentParser:
     singularities.add_commands(sub)  # tables
     kinematics.add_commands(sub)  # fk, arm-angle
     singularities.add_classify(sub)
+    batch.add_commands(sub)  # check-path
     inverse.add_commands(sub)  # ik, arm-angles, escape
     viz.add_commands(sub)  # show, gallery
     model.add_commands(sub)  # urdf, joints

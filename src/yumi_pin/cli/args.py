@@ -7,9 +7,11 @@ to radians); the Python API speaks radians and metres.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import math
 import re
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -146,3 +148,15 @@ def add_reference(p: argparse.ArgumentParser) -> None:
         metavar="REF",
         help="arm-angle reference direction: z (default), y, axis1, or X,Y,Z in the base frame",
     )
+
+
+def plot_path(path: str) -> Path:
+    """``--plot``'s file name, checked (a .png, .svg or .pdf name; matplotlib installed)."""
+    if not path.strip():
+        raise UsageError("--plot needs a file name (.png, .svg or .pdf)")
+    out = Path(path)
+    if out.suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise UsageError(f"--plot {path!r}: use a .png, .svg or .pdf file name")
+    if importlib.util.find_spec("matplotlib") is None:
+        raise UsageError("--plot needs matplotlib: pip install 'yumi-pin[plot]'")
+    return out

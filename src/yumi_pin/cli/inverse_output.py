@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 import sys
-from pathlib import Path
 
 import numpy as np
 
-from yumi_pin.cli.args import UsageError, fixed
+from yumi_pin.cli.args import UsageError, fixed, plot_path
 from yumi_pin.inverse import ArmAngleMap, Escape, IKResult, IKSolution
 from yumi_pin.inverse.rapid import format_jointtarget, format_robtarget, quadrant_matches, robtarget_conf
 from yumi_pin.redundancy import arm_angle
@@ -190,18 +188,6 @@ def print_map(m: ArmAngleMap, as_json: bool, best) -> None:
             f"(min of margin and distance to singular {r['criterion_deg']:.2f} deg), "
             f"q = {_deg(b.solution.q)}"
         )
-
-
-def plot_path(path: str) -> Path:
-    """``--plot``'s file name, checked (a .png, .svg or .pdf name; matplotlib installed)."""
-    if not path.strip():
-        raise UsageError("--plot needs a file name (.png, .svg or .pdf)")
-    out = Path(path)
-    if out.suffix.lower() not in (".png", ".svg", ".pdf"):
-        raise UsageError(f"--plot {path!r}: use a .png, .svg or .pdf file name")
-    if importlib.util.find_spec("matplotlib") is None:
-        raise UsageError("--plot needs matplotlib: pip install 'yumi-pin[plot]'")
-    return out
 
 
 def plot_map(m: ArmAngleMap, path: str, best=None) -> None:

@@ -8,7 +8,8 @@ import json
 import numpy as np
 
 from yumi_pin.cli.args import UsageError, accept_negative_numbers, add_tol, fixed, parse_pose
-from yumi_pin.cli.poses import read_poses
+from yumi_pin.cli.batch import add_batch_options, classify_file
+from yumi_pin.cli.batch_output import FORMATS
 from yumi_pin.seed import tables
 from yumi_pin.singularities import Classification, classify
 
@@ -72,25 +73,18 @@ def _classification_text(result: Classification) -> list[str]:
 
 
 def _cmd_classify(args: argparse.Namespace) -> int:
+    kind = "json" if args.json else args.format
     if args.file is not None:
         if args.q:
             raise UsageError("give either joint values or --file, not both")
-        poses = read_poses(args.file, args.rad)
-    else:
-        poses = [("pose", parse_pose(args.q, args.rad))]
-    results = [(label, classify(q, tol_deg=args.tol_deg)) for label, q in poses]
-    if args.json:
-        docs = [r.to_dict() for _, r in results]
-        print(json.dumps(docs if args.file is not None else docs[0]))
+        return classify_file(args, kind or "table")
+    if args.output is not None or kind not in (None, "table", "json"):
+        raise UsageError("--output and --format csv/jsonl are for --file; one pose prints text or --json")
+    result = classify(parse_pose(args.q, args.rad), tol_deg=args.tol_deg)
+    if kind == "json":
+        print(json.dumps(result.to_dict()))
         return 0
-    if args.file is None:
-        print("\n".join(_classification_text(results[0][1])))
-        return 0
-    print(f"{'pose':<10} {'singular':<8} {'rank':>4} {'cases':<36} {'dist (deg)':>10}")
-    for label, r in results:
-        cases = ", ".join(r.cases) if r.listed else ("unlisted" if r.singular else "-")
-        dist = "-" if r.distance_deg is None else f"{r.distance_deg:.4f}"
-        print(f"{label:<10} {'yes' if r.singular else 'no':<8} {r.rank:>4} {cases:<36} {dist:>10}")
+    print("\n".join(_classification_text(result)))
     return 0
 
 
@@ -112,8 +106,16 @@ def add_classify(sub: argparse._SubParsersAction) -> None:
     p.add_argument("q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad)")
     p.add_argument("--rad", action="store_true", help="joint values (also in --file) are in radians")
     p.add_argument(
-        "--file", metavar="PATH", help="poses to classify: .csv with a header q1..q7, or .npy (n x 7)"
+        "--file",
+        metavar="PATH",
+        help="poses to classify with the batch engine, streamed: .csv with a header q1..q7, or .npy (n x 7)",
     )
     add_tol(p)
     p.add_argument("--json", action="store_true", help="print JSON: one object, or an array for --file")
+    p.add_argument(
+        "--format", choices=FORMATS, default=None,
+        help="with --file: table (default), csv, json (an array) or jsonl (one object a line); degrees",
+    )  # fmt: skip
+    p.add_argument("--output", metavar="PATH", help="with --file: write the results here (default stdout)")
+    add_batch_options(p)
     p.set_defaults(func=_cmd_classify)

@@ -11,6 +11,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
+from yumi_pin.kinematics.stacked import is_stack, stacked_fk, stacked_frames
 from yumi_pin.kinematics.state import State, as_state
 
 __all__ = ["fk", "frame_placement", "frames", "joint_placements"]
@@ -20,12 +21,16 @@ def fk(q: ArrayLike | State, *, arm: Arm | None = None) -> np.ndarray:
     """Pose of ``tool0`` (the last DH frame; for YuMi F7, ABB's flange frame) in the base frame F0.
 
     Args:
-        q: joint values (rad; YuMi: q1..q7 in the seed's order), or a :class:`yumi_pin.State`.
+        q: joint values (rad; YuMi: q1..q7 in the seed's order), a :class:`yumi_pin.State`, or an
+            (N, n) stack of poses.
         arm: the arm (default YuMi, or the state's).
 
     Returns:
-        A new 4x4 homogeneous matrix, metres (the seed's Eq. 2, ``T = T_1 ... T_n``).
+        A new 4x4 homogeneous matrix, metres (the seed's Eq. 2, ``T = T_1 ... T_n``); (N, 4, 4)
+        for a stack (:mod:`yumi_pin.kinematics.stacked`, no loop over poses).
     """
+    if is_stack(q):
+        return stacked_fk(q, arm=arm)
     return np.array(as_state(q, arm).fk)
 
 
@@ -35,7 +40,10 @@ def frame_placement(q: ArrayLike | State, frame: str, *, arm: Arm | None = None)
 
 
 def frames(q: ArrayLike | State, *, arm: Arm | None = None) -> np.ndarray:
-    """The DH frames F0..Fn in the base frame, an (n + 1, 4, 4) array (YuMi: (8, 4, 4); the seed's Eq. 2)."""
+    """The DH frames F0..Fn in the base frame, an (n + 1, 4, 4) array (YuMi: (8, 4, 4); the seed's Eq. 2);
+    (N, n + 1, 4, 4) for an (N, n) stack."""
+    if is_stack(q):
+        return stacked_frames(q, arm=arm)
     return np.array(as_state(q, arm).frames)
 
 

@@ -10,6 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
+from yumi_pin.kinematics.stacked import is_stack, stacked_jacobian
 from yumi_pin.kinematics.state import State, as_state
 
 __all__ = ["dimensionless_jacobian", "jacobian", "singular_value_ratio", "singular_values"]
@@ -50,8 +51,11 @@ def jacobian(
         arm: the arm (default YuMi, or the state's).
 
     Returns:
-        A new 6 x n array (YuMi: 6x7).
+        A new 6 x n array (YuMi: 6x7); for an (N, n) stack of poses, (N, 6, n), computed without a
+        loop over poses (:mod:`yumi_pin.kinematics.stacked`).
     """
+    if is_stack(q):
+        return stacked_jacobian(q, frame, point, angular_first, arm=arm)
     return as_state(q, arm).jacobian(frame, point, angular_first)
 
 

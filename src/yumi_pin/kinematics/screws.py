@@ -12,18 +12,25 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
 from yumi_pin.geometry import Line
+from yumi_pin.kinematics.stacked import AxisStack, is_stack, stacked_axes
 from yumi_pin.kinematics.state import State, as_state, brackets
 
 __all__ = ["joint_axes", "screw_derivatives"]
 
 
-def joint_axes(q: ArrayLike | State, frame: str = "base", *, arm: Arm | None = None) -> tuple[Line, ...]:
+def joint_axes(
+    q: ArrayLike | State, frame: str = "base", *, arm: Arm | None = None
+) -> tuple[Line, ...] | AxisStack:
     """The joint axis lines L1..Ln at ``q`` (radians), expressed in ``frame``.
 
     Directions are the positive joint rotation axes; the point of L_i is the origin of joint frame
     i (the foot of the common normal with axis i+1; for YuMi's L1 the shoulder point, for L7 the
     flange). ``frame`` is any frame accepted by :func:`yumi_pin.jacobian` (``"base"``, ``"F4"``, ...).
+    For an (N, n) stack of poses, an :class:`yumi_pin.kinematics.stacked.AxisStack` of (N, n, 3)
+    directions and points.
     """
+    if is_stack(q):
+        return stacked_axes(q, frame, arm=arm)
     state = as_state(q, arm)
     return state.joint_axes if frame == "base" else state.axes_in(frame)
 

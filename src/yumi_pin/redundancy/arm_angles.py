@@ -41,6 +41,7 @@ from yumi_pin.errors import ArmAngleError, RepresentationSingularityError
 from yumi_pin.geometry import cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics import State, as_state
+from yumi_pin.kinematics.stacked import is_stack
 from yumi_pin.tolerances import REPRESENTATION_TOL, SEED_SIGN_TOL
 from yumi_pin.vocabulary import Convention, Reference
 
@@ -247,11 +248,16 @@ def arm_angle(
         arm: the arm (default YuMi, or the state's); it must have an arm angle.
 
     Returns:
-        The angle in radians, in (-pi, pi].
+        The angle in radians, in (-pi, pi]. For an (N, n) stack of poses, an (N,) array
+        (:mod:`yumi_pin.redundancy.stacked`, no loop over poses), NaN where it is undefined.
 
     Raises:
-        RepresentationSingularityError: where the angle is undefined (a ``ValueError``).
+        RepresentationSingularityError: where the angle is undefined (a ``ValueError``; one pose).
     """
+    if is_stack(q):
+        from yumi_pin.redundancy.stacked import stacked_arm_angle
+
+        return stacked_arm_angle(q, convention, reference, arm=arm)
     g, convention, _ = _checked(q, convention, reference, arm)
     if convention == Convention.ABB:
         e = g.e_sw

@@ -39,7 +39,7 @@ from yumi_pin.singularities.wrench import Wrench, lost_motion
 from yumi_pin.tolerances import DISTANCE_FLOOR, TOL
 from yumi_pin.validation import non_negative
 
-__all__ = ["Classification", "classify"]
+__all__ = ["Classification", "classify", "tolerance"]
 
 
 def _deg(value: float | None) -> float | None:
@@ -143,7 +143,8 @@ class Classification:
         }
 
 
-def _tolerance(tol: float | None, tol_deg: float | None) -> float:
+def tolerance(tol: float | None = None, tol_deg: float | None = None) -> float:
+    """The classification tolerance (rad) from ``tol`` (rad) or ``tol_deg`` (deg); default :data:`TOL`."""
     if tol is not None and tol_deg is not None:
         raise ValueError("give tol (radians) or tol_deg (degrees), not both")
     if tol_deg is not None:
@@ -193,7 +194,7 @@ def classify(
             f"classification needs six joints or more; the arm {arm.name!r} has {arm.nq}, "
             "so it is never of rank 6"
         )
-    tol = _tolerance(tol, tol_deg)
+    tol = tolerance(tol, tol_deg)
     catalogue = arm.cases
     generic = nearest_singular(state, 1)
 

@@ -24,9 +24,10 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from yumi_pin.arms import Arm
+from yumi_pin.arms import Arm, resolve
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics import State, as_state
+from yumi_pin.kinematics.stacked import is_stack, joint_stack, stacked_screws
 from yumi_pin.singularities.projection import project
 from yumi_pin.tolerances import BOUNDARY_F_TOL, BOUNDARY_STEP_TOL, WRIST_GUARD
 
@@ -36,6 +37,7 @@ __all__ = [
     "config_label",
     "jacobian_minor",
     "kinematic_limitation",
+    "stacked_config_labels",
 ]
 
 
@@ -83,7 +85,11 @@ def jacobian_minor(q: ArrayLike | State, joint: int | None = None, *, arm: Arm |
 
 def config_label(q: ArrayLike | State, *, arm: Arm | None = None) -> ConfigLabel:
     """The configuration label ``(sign q2, sign q6, sign det J_-3)`` of ``q`` (radians); for another
-    arm, the signs of its shoulder and wrist joints and of ``det J_-k`` of its redundant joint k."""
+    arm, the signs of its shoulder and wrist joints and of ``det J_-k`` of its redundant joint k.
+
+    For an (N, n) stack of poses, an (N, 3) int array of the three signs, without a loop over poses."""
+    if is_stack(q):
+        return stacked_config_labels(q, arm=arm)
     state = as_state(q, arm)
     shoulder, wrist, redundant = _label_joints(state.arm)
     q = state.q
@@ -92,6 +98,18 @@ def config_label(q: ArrayLike | State, *, arm: Arm | None = None) -> ConfigLabel
         int(np.sign(q[wrist - 1])),
         int(np.sign(jacobian_minor(state, redundant))),
     )
+
+
+def stacked_config_labels(q: ArrayLike, *, arm: Arm | None = None) -> np.ndarray:
+    """:func:`config_label` of every pose of an (N, n) stack (radians): (N, 3) ints, columns
+    ``sign q2, sign q6, sign det J_-3`` (YuMi; the arm's own joints for another)."""
+    arm = resolve(arm)
+    shoulder, wrist, redundant = _label_joints(arm)
+    stack = joint_stack(q, arm)
+    minors = np.linalg.det(np.delete(stacked_screws(stack, arm=arm), redundant - 1, axis=2))
+    return np.stack(
+        [np.sign(stack[:, shoulder - 1]), np.sign(stack[:, wrist - 1]), np.sign(minors)], axis=1
+    ).astype(int)
 
 
 def _minor_and_gradient(state: State, redundant: int) -> tuple[float, np.ndarray]:

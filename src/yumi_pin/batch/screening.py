@@ -1,0 +1,119 @@
+"""Screening: which of many poses could be singular, at millions of poses a second, never missing one.
+
+:func:`screen` flags every pose that :func:`yumi_pin.classify` would call singular at the same
+tolerance, and few others (:mod:`yumi_pin.batch.bounds` derives why it never misses;
+``docs/batch.md`` gives the false-positive rates). :func:`clearance` gives, per pose, a distance
+within which no singular pose lies. Joint values in radians, (N, n) or a single pose (n,).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from yumi_pin.arms import Arm, resolve
+from yumi_pin.batch import kernels
+from yumi_pin.batch.bounds import screen_bound
+from yumi_pin.kinematics.stacked import joint_stack
+from yumi_pin.singularities.classification import tolerance
+
+__all__ = ["CHUNK", "ENGINES", "clearance", "engine_of", "screen"]
+
+#: Poses per chunk: numpy's temporaries stay in cache at 1e4 (about 5 MB of them); the compiled
+#: kernel keeps no temporaries, so it takes bigger chunks (:func:`_chunk`).
+CHUNK: int = 10_000
+#: ``"auto"`` (numba when installed, else numpy), ``"numba"``, ``"numpy"``.
+ENGINES: tuple[str, ...] = ("auto", "numba", "numpy")
+
+
+def engine_of(engine: str) -> str:
+    """The engine that ``engine`` means here: ``"numba"`` or ``"numpy"``; ``ValueError`` for an unknown
+    name, ``ImportError`` for ``"numba"`` without numba."""
+    if engine not in ENGINES:
+        raise ValueError(f"unknown engine {engine!r}; use one of {', '.join(ENGINES)}")
+    if engine == "auto":
+        return "numba" if kernels.have_numba() else "numpy"
+    if engine == "numba" and not kernels.have_numba():
+        raise ImportError("the numba engine needs numba: pip install 'yumi-pin[fast]'")
+    return engine
+
+
+def _stack(q: ArrayLike, arm: Arm) -> tuple[np.ndarray, bool]:
+    try:
+        single = np.ndim(q) == 1
+    except ValueError:  # ragged: joint_stack says what is wrong
+        single = False
+    return joint_stack(np.asarray(q, dtype=float)[None, :] if single else q, arm), single
+
+
+def _chunk(chunk: int | None, engine: str) -> int:
+    if chunk is None:
+        return 1_000_000 if engine == "numba" else CHUNK
+    if isinstance(chunk, bool) or not isinstance(chunk, int | np.integer) or chunk < 1:
+        raise ValueError(f"chunk must be a positive whole number of poses, got {chunk!r}")
+    return int(chunk)
+
+
+def screen(
+    q: ArrayLike,
+    *,
+    tol: float | None = None,
+    tol_deg: float | None = None,
+    arm: Arm | None = None,
+    chunk: int | None = None,
+    engine: str = "auto",
+) -> np.ndarray:
+    """Which poses could be singular within ``tol``: True for every pose :func:`yumi_pin.classify`
+    calls singular at that tolerance (and for a few more), False only where no rank-deficient pose
+    lies within ``tol`` (the bound of :mod:`yumi_pin.batch.bounds`).
+
+    Args:
+        q: an (N, n) stack of poses (rad), or one pose (n,).
+        tol, tol_deg: the tolerance (rad, or degrees), as for :func:`yumi_pin.classify`
+            (default 0.3 deg).
+        arm: the arm (default YuMi); any arm of six joints or more.
+        chunk: poses per kernel call (default: 1e4 for numpy, 1e6 for numba); results do not
+            depend on it.
+        engine: ``"auto"``, ``"numba"`` or ``"numpy"`` (the same decisions; numba is faster).
+
+    Returns:
+        An (N,) bool array, or a bool for one pose.
+    """
+    arm = resolve(arm)
+    if arm.nq < 6:
+        raise ValueError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
+    t = tolerance(tol, tol_deg)
+    which = engine_of(engine)
+    stack, single = _stack(q, arm)
+    size = _chunk(chunk, which)
+    bound = screen_bound(arm)
+    kernel = kernels.numba_flags if which == "numba" else kernels.numpy_flags
+    out = np.empty(len(stack), dtype=bool)
+    for start in range(0, len(stack), size):
+        out[start : start + size] = kernel(stack[start : start + size], bound, t)
+    return bool(out[0]) if single else out
+
+
+def clearance(
+    q: ArrayLike, *, arm: Arm | None = None, chunk: int | None = None, engine: str = "auto"
+) -> np.ndarray:
+    """A distance (rad, joint-space norm) within which no rank-deficient pose lies, per pose.
+
+    The positive root of the screening bound (:meth:`yumi_pin.batch.bounds.ScreenBound.clearance`):
+    a certified lower bound of the distance to the nearest singular pose (``classify``'s
+    ``singular_distance`` is never smaller), cheap enough for every sample of a trajectory.
+    Returns an (N,) array, or a float for one pose.
+    """
+    arm = resolve(arm)
+    if arm.nq < 6:
+        raise ValueError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
+    which = engine_of(engine)
+    stack, single = _stack(q, arm)
+    size = _chunk(chunk, which)
+    bound = screen_bound(arm)
+    measures = kernels.numba_measures if which == "numba" else kernels.numpy_measures
+    out = np.empty(len(stack))
+    for start in range(0, len(stack), size):
+        sigma, lip = measures(stack[start : start + size], bound)
+        out[start : start + size] = bound.clearance(sigma, lip)
+    return float(out[0]) if single else out

@@ -1,0 +1,204 @@
+"""The batch commands: ``classify --file`` on the batch engine, and ``check-path``.
+
+Files are read, classified and written a chunk at a time (:mod:`yumi_pin.cli.poses`,
+:mod:`yumi_pin.cli.batch_output`), so memory stays flat on a file of ten million rows. A progress
+bar (tqdm, when installed) goes to stderr when it is a terminal, unless ``--quiet``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+from typing import TextIO
+
+from yumi_pin.batch import classify_batch
+from yumi_pin.batch.screening import ENGINES, engine_of
+from yumi_pin.cli.args import UsageError, non_negative
+from yumi_pin.cli.batch_output import make_writer
+from yumi_pin.cli.poses import count_poses, iter_pose_chunks
+
+__all__ = [
+    "add_batch_options",
+    "add_commands",
+    "check_path_command",
+    "classify_file",
+    "open_output",
+    "progress_bar",
+]
+
+
+def add_batch_options(p: argparse.ArgumentParser) -> None:
+    """``--workers``, ``--engine``, ``--quiet``: how the batch engine runs."""
+    p.add_argument(
+        "--workers",
+        type=_positive_int,
+        default=1,
+        metavar="N",
+        help="processes for the full analysis of the poses screening flags (default 1)",
+    )
+    p.add_argument(
+        "--engine",
+        choices=ENGINES,
+        default="auto",
+        help="screening kernel: numba (compiled; the 'fast' extra) or numpy; auto picks numba when installed",
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if not 1 <= value <= 1024:
+        raise argparse.ArgumentTypeError(f"{text!r} must be a whole number from 1 to 1024")
+    return value
+
+
+@contextlib.contextmanager
+def progress_bar(total: int | None, quiet: bool, what: str = "poses") -> Iterator:
+    """A tqdm bar on stderr when it is a terminal (and not ``quiet``); a no-op callable otherwise."""
+    bar = None
+    if not quiet and sys.stderr.isatty():
+        try:
+            from tqdm import tqdm
+        except ImportError:  # the optional 'progress' extra
+            tqdm = None
+        if tqdm is not None:
+            bar = tqdm(total=total, unit=" " + what, file=sys.stderr, smoothing=0.1)
+    try:
+        yield (bar.update if bar is not None else (lambda n: None))
+    finally:
+        if bar is not None:
+            bar.close()
+
+
+@contextlib.contextmanager
+def open_output(path: str | None) -> Iterator[TextIO]:
+    """``path`` opened for writing (UTF-8), or stdout for None or ``-``."""
+    if path is None or path == "-":
+        yield sys.stdout
+        return
+    target = Path(path)
+    if target.is_dir():
+        raise UsageError(f"{target}: is a directory")
+    try:
+        handle = target.open("w", encoding="utf-8", newline="")
+    except OSError as exc:
+        raise UsageError(f"{target}: cannot write ({exc.strerror or exc})") from None
+    with handle:
+        yield handle
+
+
+def _engine(name: str) -> str:
+    try:
+        return engine_of(name)
+    except ImportError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def classify_file(args: argparse.Namespace, kind: str) -> int:
+    """``classify --file``: every pose of the file, through the batch engine, written as ``kind``."""
+    engine = _engine(args.engine)
+    chunks = iter_pose_chunks(args.file, args.rad)
+    first = next(chunks)  # a file that is unreadable from the start fails before anything is written
+    with open_output(args.output) as out, progress_bar(count_poses(args.file), args.quiet) as advance:
+        writer = make_writer(kind, out, len(first.q[0]))
+        try:
+            for chunk in _chain(first, chunks):
+                result = classify_batch(
+                    chunk.q, tol_deg=args.tol_deg, engine=engine, workers=args.workers, progress=advance
+                )
+                writer.write(chunk.labels, result)
+        finally:
+            writer.close()
+    return 0
+
+
+def _chain(first, rest):
+    yield first
+    yield from rest
+
+
+def _read_path(args: argparse.Namespace):
+    import numpy as np
+
+    chunks = list(iter_pose_chunks(args.file, args.rad, time_column=True))
+    q = np.concatenate([c.q for c in chunks])
+    times = [c.t for c in chunks]
+    t = None if any(x is None for x in times) else np.concatenate(times)
+    return q, t
+
+
+def check_path_command(args: argparse.Namespace) -> int:
+    """``check-path FILE``: exit 1 when the path meets a singular pose, 0 when it does not."""
+    import json
+    import math
+
+    from yumi_pin.batch import check_path
+    from yumi_pin.cli.batch_output import path_summary, plot_path_report, write_samples
+
+    engine = _engine(args.engine)
+    if args.plot is not None:
+        from yumi_pin.cli.args import plot_path
+
+        plot_path(args.plot)  # checked before the work
+    q, t = _read_path(args)
+    with progress_bar(2 * len(q), args.quiet, "steps") as advance:
+        try:
+            report = check_path(
+                q,
+                t,
+                tol_deg=args.tol_deg,
+                jump=math.radians(args.jump_deg),
+                engine=engine,
+                workers=args.workers,
+                progress=advance,
+            )
+        except ValueError as exc:  # the time column (decreasing times)
+            raise UsageError(f"{args.file}: {exc}") from None
+    if args.samples is not None:
+        with open_output(args.samples) as out:
+            write_samples(report, out)
+    if args.plot is not None:
+        plot_path_report(report, args.plot)
+    if args.json:
+        print(json.dumps(report.to_dict(samples=args.samples is None)))
+    else:
+        print("\n".join(path_summary(report, args.file)))
+    return 1 if report.meets_singularity else 0
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    """Register ``check-path``."""
+    from yumi_pin.cli.args import add_tol
+
+    p = sub.add_parser(
+        "check-path",
+        help="check a joint trajectory for singular poses, configuration changes and arm-angle jumps; "
+        "exits 1 if it meets a singularity",
+    )
+    p.add_argument(
+        "file", metavar="FILE", help="the samples: .csv with a header q1..q7 and an optional t (s), or .npy"
+    )
+    p.add_argument(
+        "--rad", action="store_true", help="joint values in the file are in radians (default degrees)"
+    )
+    add_tol(p)
+    p.add_argument(
+        "--jump-deg",
+        type=non_negative("degrees"),
+        default=10.0,
+        metavar="DEG",
+        help="an arm-angle change between samples above this is a jump (default 10)",
+    )
+    p.add_argument("--samples", metavar="PATH", help="write the sample-by-sample report here (CSV, degrees)")
+    p.add_argument("--plot", metavar="FILE", help="draw distance to singularity and arm angle against time")
+    p.add_argument(
+        "--json", action="store_true", help="print the report as JSON (with every sample unless --samples)"
+    )
+    add_batch_options(p)
+    p.set_defaults(func=check_path_command)

@@ -1,0 +1,331 @@
+"""Writing the batch engine's results as they come: a table, CSV, JSON or JSON Lines (``--format``).
+
+Degrees, like the rest of the command line. Each writer writes a chunk's rows at once and flushes,
+so a run stopped by a bad row (or by the user) leaves every row before it on disk, complete; the
+JSON writer closes its array on the way out.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from typing import TextIO
+
+import numpy as np
+
+from yumi_pin.batch import BatchClassification
+
+__all__ = ["FORMATS", "make_writer"]
+
+FORMATS = ("table", "csv", "json", "jsonl")
+
+
+def _deg(x: float) -> float | None:
+    return None if math.isnan(x) else math.degrees(x)
+
+
+def pose_record(label: str, r: BatchClassification, i: int) -> dict:
+    """One pose's result as a JSON object (degrees)."""
+    nearest = r.nearest[i]
+    return {
+        "pose": label,
+        "q_deg": np.degrees(r.q[i]).tolist(),
+        "flagged": bool(r.flagged[i]),
+        "singular": bool(r.singular[i]),
+        "rank": int(r.rank[i]),
+        "cases": list(r.case_labels(i)),
+        "listed": bool(r.listed[i]) if r.has_catalogue else None,
+        "circuits": [list(c) for c in r.circuit_sets(i)],
+        "distance_deg": _deg(r.distance[i]),
+        "singular_distance_deg": _deg(r.singular_distance[i]),
+        "nearest_deg": None if np.isnan(nearest).any() else np.degrees(nearest).tolist(),
+        "clearance_deg": math.degrees(r.clearance[i]),
+    }
+
+
+class _Writer:
+    def __init__(self, out: TextIO, nq: int) -> None:
+        self.out, self.nq = out, nq
+
+    def write(self, labels: list[str], r: BatchClassification) -> None:
+        raise NotImplementedError
+
+    def close(self) -> None:
+        self.out.flush()
+
+
+class _Table(_Writer):
+    def __init__(self, out: TextIO, nq: int) -> None:
+        super().__init__(out, nq)
+        out.write(f"{'pose':<12} {'singular':<8} {'rank':>4} {'cases':<36} {'dist (deg)':>10}\n")
+
+    def write(self, labels: list[str], r: BatchClassification) -> None:
+        lines = []
+        for i, label in enumerate(labels):
+            cases = ", ".join(r.case_labels(i)) if r.listed[i] else ("unlisted" if r.singular[i] else "-")
+            dist = "-" if math.isnan(r.distance[i]) else f"{math.degrees(r.distance[i]):.4f}"
+            yes = "yes" if r.singular[i] else "no"
+            lines.append(f"{label:<12} {yes:<8} {int(r.rank[i]):>4} {cases:<36} {dist:>10}\n")
+        self.out.write("".join(lines))
+        self.out.flush()
+
+
+class _Csv(_Writer):
+    def __init__(self, out: TextIO, nq: int) -> None:
+        super().__init__(out, nq)
+        self.csv = csv.writer(out, lineterminator="\n")
+        q = [f"q{k}_deg" for k in range(1, nq + 1)]
+        self.csv.writerow(
+            [
+                "pose",
+                *q,
+                "flagged",
+                "singular",
+                "rank",
+                "cases",
+                "listed",
+                "circuits",
+                "distance_deg",
+                "singular_distance_deg",
+                "clearance_deg",
+                *[f"nearest_{c}" for c in q],
+            ]
+        )
+
+    def write(self, labels: list[str], r: BatchClassification) -> None:
+        def num(x: float) -> str:
+            return "" if math.isnan(x) else repr(math.degrees(x))
+
+        rows = []
+        for i, label in enumerate(labels):
+            circuits = " ".join("{" + ",".join(map(str, c)) + "}" for c in r.circuit_sets(i))
+            listed = ("true" if r.listed[i] else "false") if r.has_catalogue else ""
+            rows.append(
+                [
+                    label,
+                    *map(repr, np.degrees(r.q[i]).tolist()),
+                    str(bool(r.flagged[i])).lower(),
+                    str(bool(r.singular[i])).lower(),
+                    int(r.rank[i]),
+                    " ".join(r.case_labels(i)),
+                    listed,
+                    circuits,
+                    num(r.distance[i]),
+                    num(r.singular_distance[i]),
+                    num(r.clearance[i]),
+                    *[num(v) for v in r.nearest[i]],
+                ]
+            )
+        self.csv.writerows(rows)
+        self.out.flush()
+
+
+class _Json(_Writer):
+    def __init__(self, out: TextIO, nq: int) -> None:
+        super().__init__(out, nq)
+        self.first = True
+        out.write("[")
+
+    def write(self, labels: list[str], r: BatchClassification) -> None:
+        parts = []
+        for i, label in enumerate(labels):
+            parts.append(("\n" if self.first else ",\n") + json.dumps(pose_record(label, r, i)))
+            self.first = False
+        self.out.write("".join(parts))
+        self.out.flush()
+
+    def close(self) -> None:
+        self.out.write("\n]\n" if not self.first else "]\n")
+        self.out.flush()
+
+
+class _JsonLines(_Writer):
+    def write(self, labels: list[str], r: BatchClassification) -> None:
+        self.out.write("".join(json.dumps(pose_record(label, r, i)) + "\n" for i, label in enumerate(labels)))
+        self.out.flush()
+
+
+def make_writer(kind: str, out: TextIO, nq: int) -> _Writer:
+    """The writer of format ``kind`` (one of :data:`FORMATS`) on ``out``."""
+    return {"table": _Table, "csv": _Csv, "json": _Json, "jsonl": _JsonLines}[kind](out, nq)
+
+
+def _when(report, i: int) -> str:
+    return f"t = {report.t[i]:.3f} s" if report.timed else f"sample {i}"
+
+
+def path_summary(report, name: str) -> list[str]:
+    """The text ``check-path`` prints: what was checked, then each kind of segment (degrees)."""
+    n = len(report)
+    span = f", {report.t[0]:.3f} .. {report.t[-1]:.3f} s" if report.timed and n else ""
+    lines = [
+        f"{name}: {n} samples{span}; singular within {math.degrees(report.tol):g} deg (joint-space norm)"
+    ]
+    c = report.classification
+    if report.singular_segments:
+        lines.append(f"MEETS A SINGULARITY: {len(report.singular_segments)} segment(s) within the tolerance")
+        for s in report.singular_segments:
+            case = ", ".join(s.cases) if s.cases else "singular, unlisted"
+            lines.append(
+                f"  samples {s.start}..{s.stop} ({_when(report, s.start)} .. {_when(report, s.stop)}): "
+                f"{case}, rank {s.rank}; closest at sample {s.closest}, "
+                f"{math.degrees(s.distance):.4f} deg away"
+            )
+    else:
+        finite = c.clearance[np.isfinite(c.clearance)]
+        least = f"{math.degrees(float(np.min(finite))):.3f}" if finite.size else "-"
+        lines.append(
+            f"no sample within the tolerance of a singular pose (least certified clearance {least} deg)"
+        )
+    if report.config_changes:
+        lines.append(f"configuration changes (sign q2, sign q6, sign det J_-3): {len(report.config_changes)}")
+        for s in report.config_changes[:20]:
+            lines.append(
+                f"  samples {s.start} -> {s.stop} ({_when(report, s.stop)}): "
+                f"{_label(s.before)} -> {_label(s.after)}"
+            )
+        if len(report.config_changes) > 20:
+            lines.append(f"  ... {len(report.config_changes) - 20} more (--json lists them all)")
+    else:
+        label = _label(tuple(report.config[0].tolist())) if n else "-"
+        lines.append(f"configuration: {label} throughout")
+    if report.arm_angle_jumps:
+        lines.append(f"arm-angle jumps over {math.degrees(report.jump):g} deg: {len(report.arm_angle_jumps)}")
+        for s in report.arm_angle_jumps[:20]:
+            lines.append(f"  samples {s.start} -> {s.stop}: {_fmt(s.before)} -> {_fmt(s.after)} deg")
+    else:
+        lines.append(f"arm angle: no jump over {math.degrees(report.jump):g} deg")
+    if n:
+        worst = np.unravel_index(int(np.argmin(report.margins)), report.margins.shape)
+        lines.append(
+            f"least joint-limit margin: {math.degrees(float(report.margins[worst])):.3f} deg "
+            f"(q{worst[1] + 1}, sample {worst[0]})"
+        )
+    if report.uncertified:
+        lines.append(
+            f"note: {len(report.uncertified)} step(s) are longer than their ends' clearance certifies; "
+            "sample the path more finely to rule out a singular pose between samples"
+        )
+    return lines
+
+
+def _label(label) -> str:
+    sym = {1: "+", -1: "-", 0: "0"}
+    return "(" + ", ".join(sym[int(v)] for v in label) + ")"
+
+
+def _fmt(x: float) -> str:
+    return "undefined" if x is None or math.isnan(x) else f"{math.degrees(x):.3f}"
+
+
+def write_samples(report, out: TextIO) -> None:
+    """The sample-by-sample CSV of ``check-path --samples`` (degrees)."""
+    names = list(report.algorithmic)
+    nq = report.arm.nq
+    w = csv.writer(out, lineterminator="\n")
+    w.writerow(
+        [
+            "sample",
+            "t",
+            *[f"q{k}_deg" for k in range(1, nq + 1)],
+            "singular",
+            "cases",
+            "rank",
+            "distance_deg",
+            "clearance_deg",
+            *names,
+            "config",
+            "arm_angle_deg",
+            *[f"margin_q{k}_deg" for k in range(1, nq + 1)],
+        ]
+    )
+    c = report.classification
+
+    def num(x: float, deg: bool = True) -> str:
+        return "" if math.isnan(x) else repr(math.degrees(x) if deg else float(x))
+
+    for i in range(len(report)):
+        w.writerow(
+            [
+                i,
+                repr(float(report.t[i])),
+                *map(repr, np.degrees(c.q[i]).tolist()),
+                str(bool(c.singular[i])).lower(),
+                " ".join(c.case_labels(i)),
+                int(c.rank[i]),
+                num(c.distance[i]),
+                num(c.clearance[i]),
+                *[num(report.algorithmic[k][i], False) for k in names],
+                _label(report.config[i]),
+                num(report.arm_angle[i]),
+                *[repr(v) for v in np.degrees(report.margins[i]).tolist()],
+            ]
+        )
+    out.flush()
+
+
+def plot_path_report(report, path: str) -> None:
+    """Distance to singularity and arm angle against time, the singular segments shaded, the
+    configuration changes and arm-angle jumps marked."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    c = report.classification
+    t = report.t
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(9, 5.5))
+    top.plot(
+        t, np.degrees(c.clearance), color="0.45", lw=1, ls="--", label="certified clearance (lower bound)"
+    )
+    exact = np.isfinite(c.distance)
+    top.plot(
+        t[exact],
+        np.degrees(c.distance[exact]),
+        "o",
+        ms=3,
+        color="C3",
+        label="distance to the singular pose classified",
+    )
+    top.axhline(
+        math.degrees(report.tol),
+        color="C3",
+        lw=0.8,
+        ls=":",
+        label=f"tolerance {math.degrees(report.tol):g} deg",
+    )
+    top.set_yscale("symlog", linthresh=max(math.degrees(report.tol), 1e-3))
+    top.set_ylabel("distance to singularity (deg)")
+    bottom.plot(t, np.degrees(report.arm_angle), color="C0", lw=1.2)
+    bottom.set_ylabel("arm angle (deg)")
+    bottom.set_xlabel("time (s)" if report.timed else "sample")
+    for s in report.singular_segments:
+        for ax in (top, bottom):
+            ax.axvspan(
+                t[s.start], t[s.stop] if s.stop > s.start else t[s.start] + 1e-9, color="C3", alpha=0.2
+            )
+        top.annotate(
+            ", ".join(s.cases) or "unlisted",
+            (t[s.closest], math.degrees(report.tol)),
+            textcoords="offset points",
+            xytext=(4, 8),
+            fontsize=8,
+            color="C3",
+        )
+    for s in report.config_changes:
+        for ax in (top, bottom):
+            ax.axvline((t[s.start] + t[s.stop]) / 2, color="C2", lw=0.8)
+    for s in report.arm_angle_jumps:
+        bottom.axvline((t[s.start] + t[s.stop]) / 2, color="C1", lw=0.8, ls="--")
+    handles = [
+        matplotlib.patches.Patch(color="C3", alpha=0.2, label="within the tolerance of a singular pose"),
+        matplotlib.lines.Line2D([], [], color="C2", lw=0.8, label="configuration change"),
+        matplotlib.lines.Line2D([], [], color="C1", lw=0.8, ls="--", label="arm-angle jump"),
+    ]
+    top.legend(fontsize=7, loc="upper right")
+    bottom.legend(handles=handles, fontsize=7, loc="upper right")
+    fig.suptitle("yumi-pin check-path")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
