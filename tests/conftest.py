@@ -12,6 +12,12 @@ import pytest
 from yumi_pin import YUMI
 
 DATA = Path(__file__).parent / "data"
+#: The seed's rank-4 combinations (3.4), degrees: A1a+A1b, A1b+A4a, A1b+A3a.
+RANK4_DEG = [
+    (30, 0, 30, -90, 30, 0, 30),
+    (30, 0, 110.57, -107.81, 69.27, 0, 30),
+    (30, 0, 99.09, 34.29, -80.53, 0, 30),
+]
 REPO = Path(__file__).resolve().parents[1]
 
 

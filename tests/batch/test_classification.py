@@ -6,17 +6,12 @@ import numpy as np
 import pytest
 
 import yumi_pin as y
+from conftest import RANK4_DEG
 from yumi_pin import YUMI, Arm
 from yumi_pin.batch import BatchClassification, classify_batch
 from yumi_pin.batch.verdicts import reference_verdicts
 from yumi_pin.seed import UNLISTED_SINGULAR_DEG, paper_examples
 from yumi_pin.tolerances import TOL
-
-RANK4_DEG = [
-    (30, 0, 30, -90, 30, 0, 30),
-    (30, 0, 110.57, -107.81, 69.27, 0, 30),
-    (30, 0, 99.09, 34.29, -80.53, 0, 30),
-]
 
 
 @pytest.fixture(scope="module")

@@ -23,10 +23,10 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 import yumi_pin.tolerances as tl
-from yumi_pin.arms import Arm, exact_cos_sin, resolve
+from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch.verdicts import Verdict, reference_verdicts
 from yumi_pin.geometry import cross3
-from yumi_pin.kinematics.stacked import joint_stack
+from yumi_pin.kinematics.stacked import joint_stack, stacked_screws
 from yumi_pin.singularities import nearest_singular
 from yumi_pin.validation import non_negative
 
@@ -41,25 +41,8 @@ Sets = tuple[tuple[int, ...], ...]
 
 
 def _screws(x: np.ndarray, arm: Arm) -> np.ndarray:
-    """:func:`yumi_pin.kinematics.stacked.stacked_screws` of x (B, n), (B, 6, n), with fewer numpy calls:
-    the DH rotations of all joints at once, then one matrix product per joint."""
-    b, n = x.shape
-    rows = arm.dh
-    ca, sa = np.array([exact_cos_sin(r.alpha) for r in rows]).T
-    theta = x + np.array([r.theta_offset for r in rows])
-    ct, st = np.cos(theta), np.sin(theta)
-    t = np.zeros((b, n, 3, 3))  # Rz(theta) Rx(alpha)
-    t[..., 0, 0], t[..., 0, 1], t[..., 0, 2] = ct, -st * ca, st * sa
-    t[..., 1, 0], t[..., 1, 1], t[..., 1, 2] = st, ct * ca, -ct * sa
-    t[..., 2, 1], t[..., 2, 2] = sa, ca
-    rot = np.empty((b, n + 1, 3, 3))
-    rot[:, 0] = np.eye(3)
-    for i in range(n):
-        rot[:, i + 1] = rot[:, i] @ t[:, i]
-    z, along = rot[:, :-1, :, 2], rot[:, 1:, :, 0]
-    steps = np.array([r.d for r in rows])[:, None] * z + np.array([r.a for r in rows])[:, None] * along
-    origin = np.concatenate([np.zeros((b, 1, 3)), np.cumsum(steps, axis=1)[:, :-1]], axis=1)
-    return np.concatenate([z, cross3(origin, z) / arm.length], axis=2).transpose(0, 2, 1)
+    """:func:`yumi_pin.kinematics.stacked.stacked_screws` of x (B, n): (B, 6, n)."""
+    return stacked_screws(x, arm=arm)
 
 
 def _brackets(s: np.ndarray) -> np.ndarray:

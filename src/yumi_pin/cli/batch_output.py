@@ -21,27 +21,15 @@ __all__ = ["FORMATS", "make_writer"]
 FORMATS = ("table", "csv", "json", "jsonl")
 
 
-def _deg(x: float) -> float | None:
-    return None if math.isnan(x) else math.degrees(x)
-
-
 def pose_record(label: str, r: BatchClassification, i: int) -> dict:
-    """One pose's result as a JSON object (degrees)."""
-    nearest = r.nearest[i]
-    return {
-        "pose": label,
-        "q_deg": np.degrees(r.q[i]).tolist(),
-        "flagged": bool(r.flagged[i]),
-        "singular": bool(r.singular[i]),
-        "rank": int(r.rank[i]),
-        "cases": list(r.case_labels(i)),
-        "listed": bool(r.listed[i]) if r.has_catalogue else None,
-        "circuits": [list(c) for c in r.circuit_sets(i)],
-        "distance_deg": _deg(r.distance[i]),
-        "singular_distance_deg": _deg(r.singular_distance[i]),
-        "nearest_deg": None if np.isnan(nearest).any() else np.degrees(nearest).tolist(),
-        "clearance_deg": math.degrees(r.clearance[i]),
-    }
+    """One pose's result as a JSON object: :meth:`BatchClassification.record` in degrees, labelled."""
+    rec = r.record(i)
+    deg = {k: None if rec[k] is None else np.degrees(rec[k]).tolist() for k in ("q", "nearest")}
+    out = {"pose": label, "q_deg": deg["q"]}
+    out |= {k: rec[k] for k in ("flagged", "singular", "rank", "cases", "listed", "circuits")}
+    for key in ("distance", "singular_distance"):
+        out[f"{key}_deg"] = None if rec[key] is None else math.degrees(rec[key])
+    return out | {"nearest_deg": deg["nearest"], "clearance_deg": math.degrees(rec["clearance"])}
 
 
 class _Writer:

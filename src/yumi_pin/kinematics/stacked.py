@@ -82,32 +82,29 @@ class _Chain:
 
 
 def _chain(q: np.ndarray, arm: Arm) -> _Chain:
-    """The DH product (Eq. 2), one joint at a time over the whole stack:
-    joint frame i = F_(i-1) Tz(d_i) Rz(theta_i), F_i = joint frame i Tx(a_i) Rx(alpha_i)."""
+    """The DH product (Eq. 2) over the whole stack: ``Rz(theta_i) Rx(alpha_i)`` of every joint at
+    once, then one batched matrix product per joint; joint frame i = F_(i-1) Tz(d_i) Rz(theta_i),
+    F_i = joint frame i Tx(a_i) Rx(alpha_i)."""
     n_poses, n = q.shape
+    rows = arm.dh
+    ca, sa = np.array([exact_cos_sin(r.alpha) for r in rows]).T
+    theta = q + np.array([r.theta_offset for r in rows])
+    ct, st = np.cos(theta), np.sin(theta)
+    t = np.zeros((n_poses, n, 3, 3))  # Rz(theta) Rx(alpha)
+    t[..., 0, 0], t[..., 0, 1], t[..., 0, 2] = ct, -st * ca, st * sa
+    t[..., 1, 0], t[..., 1, 1], t[..., 1, 2] = st, ct * ca, -ct * sa
+    t[..., 2, 1], t[..., 2, 2] = sa, ca
     rot = np.empty((n_poses, n + 1, 3, 3))
-    pos = np.empty((n_poses, n + 1, 3))
-    jrot = np.empty((n_poses, n, 3, 3))
-    jpos = np.empty((n_poses, n, 3))
     rot[:, 0] = np.eye(3)
-    pos[:, 0] = 0.0
-    for i, row in enumerate(arm.dh):
-        r, p = rot[:, i], pos[:, i]
-        theta = q[:, i] + row.theta_offset
-        ct, st = np.cos(theta), np.sin(theta)
-        x, y, z = r[:, :, 0], r[:, :, 1], r[:, :, 2]
-        jr = jrot[:, i]
-        jr[:, :, 0] = x * ct[:, None] + y * st[:, None]
-        jr[:, :, 1] = y * ct[:, None] - x * st[:, None]
-        jr[:, :, 2] = z
-        jpos[:, i] = p + row.d * z
-        ca, sa = exact_cos_sin(row.alpha)
-        nr = rot[:, i + 1]
-        nr[:, :, 0] = jr[:, :, 0]
-        nr[:, :, 1] = jr[:, :, 1] * ca + z * sa
-        nr[:, :, 2] = z * ca - jr[:, :, 1] * sa
-        pos[:, i + 1] = jpos[:, i] + row.a * jr[:, :, 0]
-    return _Chain(rot, pos, jrot, jpos)
+    for i in range(n):
+        rot[:, i + 1] = rot[:, i] @ t[:, i]
+    z, x = rot[:, :-1, :, 2], rot[:, 1:, :, 0]  # joint axis i (z of F(i-1)); x of F_i
+    d, a = np.array([r.d for r in rows])[:, None], np.array([r.a for r in rows])[:, None]
+    pos = np.zeros((n_poses, n + 1, 3))
+    pos[:, 1:] = np.cumsum(d * z + a * x, axis=1)
+    jrot = np.empty((n_poses, n, 3, 3))
+    jrot[..., 0], jrot[..., 1], jrot[..., 2] = x, cross3(z, x), z
+    return _Chain(rot, pos, jrot, pos[:, :-1] + d * z)
 
 
 def _homogeneous(rot: np.ndarray, pos: np.ndarray) -> np.ndarray:
