@@ -428,3 +428,11 @@ def test_gallery_only_writes_each_figure_once(capsys, tmp_path):
     code, out, _ = run(capsys, "gallery", "--out", str(tmp_path), "--only", "fig3", "FIG3")
     assert code == 0 and "1 figure page and an index" in out
     assert (tmp_path / "index.html").read_text(encoding="utf-8").count('href="fig3.html"') == 1
+
+
+@pytest.mark.parametrize(
+    "argv", [["ik", "--xyz", "0", "0", "--rapid", "\n"], ["classify", "--file", "a\nb.csv"], ["fk", "\x00"]]
+)
+def test_errors_stay_one_line_with_control_characters(capsys, argv):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == "" and err.count("\n") == 1 and ": error: " in err

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 
 from yumi_pin import __version__
 from yumi_pin.cli import batch, inverse, kinematics, model, singularities, viz
-from yumi_pin.cli.args import Parser, UsageError
+from yumi_pin.cli.args import Parser, UsageError, one_line
 
 __all__ = ["build_parser", "main"]
 
@@ -52,7 +52,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return args.func(args)
     except UsageError as exc:
-        print(f"yumi-pin {args.command}: error: {exc}", file=sys.stderr)
+        print(f"yumi-pin {args.command}: error: {one_line(str(exc))}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader went away (yumi-pin ... | head): stop quietly
         sys.stdout = open(os.devnull, "w")  # Python flushes stdout again at exit

@@ -38,11 +38,20 @@ class UsageError(Exception):
     """A mistake in what the user typed: reported in one line, exit code 2."""
 
 
+#: Control characters (a typed newline, tab, NUL ...) shown escaped, so an error stays one line.
+_CONTROL = {c: repr(chr(c))[1:-1] for c in [*range(32), 127]}
+
+
+def one_line(text: str) -> str:
+    """``text`` with its control characters escaped (``\\n``, ``\\x00``): one line for an error message."""
+    return text.translate(_CONTROL)
+
+
 class Parser(argparse.ArgumentParser):
     """argparse, but its own errors (unknown option, bad choice) are one line too, like ours."""
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+        self.exit(2, f"{self.prog}: error: {one_line(message)} (see {self.prog} --help)\n")
 
 
 def parse_pose(values: Sequence[str], radians: bool, arm: Arm = YUMI) -> np.ndarray:
