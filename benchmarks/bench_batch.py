@@ -126,6 +126,8 @@ def main() -> None:
         "target_poses_per_s": 3e6,
         "target_ratio": 50,
         "met": fast >= 3e6 and fast / bare >= 50,
+        "met_rate": fast >= 3e6,
+        "met_ratio": fast / bare >= 50,
     }
     print(json.dumps(out["screen"], indent=1), flush=True)
 

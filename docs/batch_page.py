@@ -78,8 +78,10 @@ def speed() -> str:
         "|---|---|---|---|",
         f"| bare loop: Pinocchio Jacobian + SVD per pose | {s['bare_loop_poses_per_s'] / 1e3:.0f} k poses/s "
         "| | |",
-        f"| `screen`, numba (2 threads) | {_m(s['poses_per_s_numba'])} poses/s, "
-        f"{s['ratio_to_bare_loop']:.0f} x the bare loop | 3 M poses/s, 50 x | {met(s['met'])} |",
+        f"| `screen`, numba (2 threads) | {_m(s['poses_per_s_numba'])} poses/s | 3 M poses/s "
+        f"| {met(s['poses_per_s_numba'] >= s['target_poses_per_s'])} |",
+        f"| `screen` against the bare loop | {s['ratio_to_bare_loop']:.0f} x | 50 x "
+        f"| {met(s['ratio_to_bare_loop'] >= s['target_ratio'])} |",
         f"| `screen`, numpy | {_m(s['poses_per_s_numpy'])} poses/s, {s['numpy_ratio_to_bare_loop']:.1f} x "
         f"(the same decisions: {'yes' if s['numba_and_numpy_decide_alike'] else 'NO'}) | | |",
         f"| `classify_batch` on flagged poses ({c['poses']}: the seed's examples, variants, unlisted) | "

@@ -169,3 +169,10 @@ def test_bad_poses_are_refused_by_row():
         screen(q)
     with pytest.raises(ValueError, match="six joints or more"):
         screen(np.zeros((2, 5)), arm=Arm.from_dh("five", [(0, 0.1, 0.1, math.pi / 2)] * 5, -3, 3))
+
+
+def test_the_global_lipschitz_bound_holds(random_poses):
+    q = random_poses(5000, full_circle=True)
+    _, _, c, _ = kernels._parts(q, screen_bound())
+    per_pose = np.sqrt(np.trace(c, axis1=1, axis2=2))
+    assert np.all(per_pose <= screen_bound().lip_global)

@@ -57,7 +57,9 @@ class ScreenBound:
 
     ``point``: p (3, base frame, m); ``length``: l (m); ``eps``: the measure's ceiling at a
     rank-deficient pose; ``m2``: M, the second-derivative bound; ``dh``: per joint ``(theta_offset,
-    d, a, cos alpha, sin alpha)``, (n, 5), what the kernels evaluate the chain from.
+    d, a, cos alpha, sin alpha)``, (n, 5), what the kernels evaluate the chain from;
+    ``lip_global``: a bound of the Lipschitz factor at every pose, ``sqrt(sum_(k<i) 2 R_k^2 R_i^2)``
+    over the moving joints k (from ``|[A, B]| <= sqrt(2) |A| |B|``).
     """
 
     point: np.ndarray
@@ -65,6 +67,7 @@ class ScreenBound:
     eps: float
     m2: float
     dh: np.ndarray
+    lip_global: float = math.inf
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "point", read_only(self.point))
@@ -105,6 +108,9 @@ def screen_bound(arm: Arm | None = None) -> ScreenBound:
     moving = range(1, n - 1)  # joints 2 .. n-1 (0-based 1 .. n-2)
     total = sum((big_r[i] * sum(big_r[k] ** 2 for k in moving if k < i)) ** 2 for i in range(n))
     dh = np.array([(r.theta_offset, r.d, r.a, *exact_cos_sin(r.alpha)) for r in rows])
-    bound = ScreenBound(point=point, length=length, eps=float(eps), m2=4 * math.sqrt(total), dh=dh)
+    lip_global = math.sqrt(sum(2 * big_r[k] ** 2 * big_r[i] ** 2 for k in moving for i in range(k + 1, n)))
+    bound = ScreenBound(
+        point=point, length=length, eps=float(eps), m2=4 * math.sqrt(total), dh=dh, lip_global=lip_global
+    )
     arm.__dict__["_screen_bound"] = bound  # Arm is a frozen dataclass; its __dict__ holds its caches
     return bound

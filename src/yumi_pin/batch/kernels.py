@@ -11,10 +11,12 @@ For each pose (radians, (N, n)), in closed form and with no Python loop over pos
   ``L_ub = tr(C^8)^(1/16) >= L`` (the largest singular value of the map ``delta -> dS~``), and the
   cheaper ``sqrt(tr C) >= L_ub``.
 
-A pose is flagged when ``sigma_lb^2 <= threshold(L_ub)^2 + ROUNDING_ALLOWANCE tr G`` (the allowance
-covers the rounding of the smallest eigenvalue of G through its formation and factorisation, a few
-n u |G|; it matters only for tolerances near 0); the cheap pair decides first (it can only
-clear a pose the exact pair also clears), the exact pair decides the rest. Where the Cholesky
+A pose is flagged when ``sigma_lb^2 <= threshold(L_ub)^2 + ROUNDING_ALLOWANCE tr G`` (the
+allowance covers the rounding of the smallest eigenvalue of G through its formation and
+factorisation, a few n u |G|; it matters only for tolerances near 0). The cheap pair decides
+first (it can only clear a pose the exact pair also clears), the exact pair decides the rest; the
+compiled kernel tries the arm's global Lipschitz bound (``ScreenBound.lip_global``) before even
+the brackets, which again clears only poses the cheap pair clears. Where the Cholesky
 factorisation meets a non-positive pivot (G singular to rounding) ``sigma_lb`` is 0. Two
 implementations: numpy (elementwise over a chunk of poses) and, when numba is installed, a compiled
 one (:func:`numba_flags`) that computes the same quantities in the same order pose by pose.
@@ -155,27 +157,32 @@ def _compiled():
     import numba
 
     @numba.njit(cache=True, error_model="numpy")
-    def pose(q, dh, point, length, eps, m2, t, allow, out, exact_only, w, v, sc, g, low, rec, inv, br, c):
+    def pose(
+        q, dh, point, length, eps, m2, lip_global, t, allow, out, exact_only, sc, g, low, rec, inv, br, c
+    ):
         """One pose: fills out[0] (sigma_lb) and out[1] (L_ub), returns the flag (scratch arrays given)."""
         n = q.shape[0]
         rx0, rx1, rx2 = 1.0, 0.0, 0.0
         ry0, ry1, ry2 = 0.0, 1.0, 0.0
         rz0, rz1, rz2 = 0.0, 0.0, 1.0
         o0, o1, o2 = 0.0, 0.0, 0.0
+        inv_length = 1.0 / length
         for i in range(n):
+            d, a, ca, sa = dh[i, 1], dh[i, 2], dh[i, 3], dh[i, 4]
+            j0, j1, j2 = o0 + d * rz0, o1 + d * rz1, o2 + d * rz2  # the origin of joint frame i
+            r0 = (j0 - point[0]) * inv_length
+            r1 = (j1 - point[1]) * inv_length
+            r2 = (j2 - point[2]) * inv_length
+            sc[i, 0], sc[i, 1], sc[i, 2] = rz0, rz1, rz2
+            sc[i, 3] = r1 * rz2 - r2 * rz1
+            sc[i, 4] = r2 * rz0 - r0 * rz2
+            sc[i, 5] = r0 * rz1 - r1 * rz0
+            if i == n - 1:  # the last joint turns no screw: its frame is not needed
+                break
             theta = dh[i, 0] + (0.0 if i == 0 else q[i])
             ct, st = math.cos(theta), math.sin(theta)
-            d, a, ca, sa = dh[i, 1], dh[i, 2], dh[i, 3], dh[i, 4]
             x0, x1, x2 = rx0 * ct + ry0 * st, rx1 * ct + ry1 * st, rx2 * ct + ry2 * st
             y0, y1, y2 = ry0 * ct - rx0 * st, ry1 * ct - rx1 * st, ry2 * ct - rx2 * st
-            j0, j1, j2 = o0 + d * rz0, o1 + d * rz1, o2 + d * rz2
-            w[i, 0], w[i, 1], w[i, 2] = rz0, rz1, rz2
-            r0 = (j0 - point[0]) / length
-            r1 = (j1 - point[1]) / length
-            r2 = (j2 - point[2]) / length
-            v[i, 0] = r1 * rz2 - r2 * rz1
-            v[i, 1] = r2 * rz0 - r0 * rz2
-            v[i, 2] = r0 * rz1 - r1 * rz0
             o0, o1, o2 = j0 + a * x0, j1 + a * x1, j2 + a * x2
             rx0, rx1, rx2 = x0, x1, x2
             ry0, ry1, ry2, rz0, rz1, rz2 = (
@@ -186,9 +193,6 @@ def _compiled():
                 rz1 * ca - y1 * sa,
                 rz2 * ca - y2 * sa,
             )
-        for i in range(n):
-            sc[i, 0], sc[i, 1], sc[i, 2] = w[i, 0], w[i, 1], w[i, 2]
-            sc[i, 3], sc[i, 4], sc[i, 5] = v[i, 0], v[i, 1], v[i, 2]
         trace = 0.0
         for a_ in range(6):
             for b_ in range(a_ + 1):
@@ -224,14 +228,29 @@ def _compiled():
                 inv[i, j] = -acc * rec[i]
             for j in range(i + 1, 6):
                 inv[i, j] = 0.0
+        slack = allow * trace
+        cheap_sigma = 0.0
+        if not exact_only:
+            acc = 0.0
+            for i in range(6):
+                for j in range(i + 1):
+                    acc += inv[i, j] * inv[i, j]
+            cheap_sigma = 1.0 / math.sqrt(acc) if ok else 0.0
+            # first with the arm's global Lipschitz bound (no brackets needed): it clears only poses
+            # the per-pose one clears too, since sqrt(tr C) <= lip_global
+            cheap_t = eps + t * lip_global + 0.5 * t * t * m2
+            if cheap_sigma * cheap_sigma > cheap_t * cheap_t + slack:
+                out[0] = cheap_sigma
+                out[1] = lip_global
+                return False
         m = n - 2
         tr = 0.0  # tr C: the squared norms of the brackets
         for k in range(1, n - 1):
-            w0, w1, w2 = w[k, 0], w[k, 1], w[k, 2]
-            u0, u1, u2 = v[k, 0], v[k, 1], v[k, 2]
+            w0, w1, w2 = sc[k, 0], sc[k, 1], sc[k, 2]
+            u0, u1, u2 = sc[k, 3], sc[k, 4], sc[k, 5]
             for i in range(k + 1, n):
-                a0, a1, a2 = w[i, 0], w[i, 1], w[i, 2]
-                b0, b1, b2 = v[i, 0], v[i, 1], v[i, 2]
+                a0, a1, a2 = sc[i, 0], sc[i, 1], sc[i, 2]
+                b0, b1, b2 = sc[i, 3], sc[i, 4], sc[i, 5]
                 e0 = w1 * a2 - w2 * a1
                 e1 = w2 * a0 - w0 * a2
                 e2 = w0 * a1 - w1 * a0
@@ -241,13 +260,7 @@ def _compiled():
                 br[k - 1, i, 0], br[k - 1, i, 1], br[k - 1, i, 2] = e0, e1, e2
                 br[k - 1, i, 3], br[k - 1, i, 4], br[k - 1, i, 5] = e3, e4, e5
                 tr += e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3 + e4 * e4 + e5 * e5
-        slack = allow * trace
         if not exact_only:
-            acc = 0.0
-            for i in range(6):
-                for j in range(i + 1):
-                    acc += inv[i, j] * inv[i, j]
-            cheap_sigma = 1.0 / math.sqrt(acc) if ok else 0.0
             cheap_t = eps + t * math.sqrt(tr) + 0.5 * t * t * m2
             if cheap_sigma * cheap_sigma > cheap_t * cheap_t + slack:
                 out[0] = cheap_sigma
@@ -282,10 +295,8 @@ def _compiled():
         return sigma * sigma <= thr * thr + slack
 
     @numba.njit(cache=True, error_model="numpy")
-    def block(q, lo, hi, dh, point, length, eps, m2, t, allow, exact_only, flags, sig, lip):
+    def block(q, lo, hi, dh, point, length, eps, m2, lip_global, t, allow, exact_only, flags, sig, lip):
         n = q.shape[1]
-        w = np.empty((n, 3))
-        v = np.empty((n, 3))
         sc = np.empty((n, 6))
         g = np.empty((6, 6))
         low = np.zeros((6, 6))
@@ -296,13 +307,30 @@ def _compiled():
         out = np.empty(2)
         for p in range(lo, hi):
             flags[p] = pose(
-                q[p], dh, point, length, eps, m2, t, allow, out, exact_only, w, v, sc, g, low, rec, inv, br, c
+                q[p],
+                dh,
+                point,
+                length,
+                eps,
+                m2,
+                lip_global,
+                t,
+                allow,
+                out,
+                exact_only,
+                sc,
+                g,
+                low,
+                rec,
+                inv,
+                br,
+                c,
             )
             sig[p] = out[0]
             lip[p] = out[1]
 
     @numba.njit(parallel=True, cache=True, error_model="numpy")
-    def run(q, dh, point, length, eps, m2, t, allow, exact_only):
+    def run(q, dh, point, length, eps, m2, lip_global, t, allow, exact_only):
         n_poses = q.shape[0]
         flags = np.empty(n_poses, dtype=np.bool_)
         sig = np.empty(n_poses)
@@ -319,6 +347,7 @@ def _compiled():
                 length,
                 eps,
                 m2,
+                lip_global,
                 t,
                 allow,
                 exact_only,
@@ -328,11 +357,11 @@ def _compiled():
             )
         return flags, sig, lip
 
-    def flags(q, dh, point, length, eps, m2, t, allow):
-        return run(q, dh, point, length, eps, m2, t, allow, False)[0]
+    def flags(q, dh, point, length, eps, m2, lip_global, t, allow):
+        return run(q, dh, point, length, eps, m2, lip_global, t, allow, False)[0]
 
-    def measures(q, dh, point, length, eps, m2):
-        _, sig, lip = run(q, dh, point, length, eps, m2, 0.0, 0.0, True)
+    def measures(q, dh, point, length, eps, m2, lip_global):
+        _, sig, lip = run(q, dh, point, length, eps, m2, lip_global, 0.0, 0.0, True)
         return sig, lip
 
     return flags, measures
@@ -342,10 +371,12 @@ def numba_flags(q: np.ndarray, b: ScreenBound, tol: float) -> np.ndarray:
     """:func:`numpy_flags`, compiled with numba (a thread per core); ImportError without numba."""
     flags, _ = _compiled()
     q = np.ascontiguousarray(q, dtype=float)
-    return flags(q, b.dh, b.point, b.length, b.eps, b.m2, tol + DISTANCE_FLOOR, ROUNDING_ALLOWANCE)
+    return flags(
+        q, b.dh, b.point, b.length, b.eps, b.m2, b.lip_global, tol + DISTANCE_FLOOR, ROUNDING_ALLOWANCE
+    )
 
 
 def numba_measures(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, np.ndarray]:
     """:func:`numpy_measures`, compiled."""
     _, measures = _compiled()
-    return measures(np.ascontiguousarray(q, dtype=float), b.dh, b.point, b.length, b.eps, b.m2)
+    return measures(np.ascontiguousarray(q, dtype=float), b.dh, b.point, b.length, b.eps, b.m2, b.lip_global)
