@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.batch.screening import _stack, clearance, screen
+from yumi_pin.batch.screening import clearance, pose_stack, screen
 from yumi_pin.batch.vectorised import verdicts as vectorised_verdicts
 from yumi_pin.batch.verdicts import Verdict, reference_verdicts
 from yumi_pin.singularities.classification import tolerance
@@ -294,7 +294,7 @@ def classify_batch(
     t = tolerance(tol, tol_deg)
     n_workers = _workers(workers)
     _method(method)
-    stack, _ = _stack(q, arm)
+    stack, _ = pose_stack(q, arm)
     n = len(stack)
     flagged = screen(stack, tol=t, arm=arm, engine=engine, chunk=chunk) if n else np.zeros(0, bool)
     clear = clearance(stack, arm=arm, engine=engine, chunk=chunk) if n else np.zeros(0)

@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch.classification import BatchClassification, classify_batch
-from yumi_pin.batch.screening import _stack
+from yumi_pin.batch.screening import pose_stack
 from yumi_pin.immutable import read_only
 from yumi_pin.redundancy.stacked import stacked_arm_angle
 from yumi_pin.singularities import ALGORITHMIC_NAMES, algorithmic_singularities
@@ -229,7 +229,7 @@ def check_path(
         result = classify_dask(q, tol=tol, arm=arm, engine=engine)
         stack = np.array(result.q)
     else:
-        stack, _ = _stack(q, arm)
+        stack, _ = pose_stack(q, arm)
         result = classify_batch(stack, tol=tol, arm=arm, engine=engine, workers=workers, progress=progress)
     n = len(stack)
     times, timed = _times(t, n)

@@ -17,7 +17,7 @@ from yumi_pin.batch.bounds import screen_bound
 from yumi_pin.kinematics.stacked import joint_stack
 from yumi_pin.singularities.classification import tolerance
 
-__all__ = ["CHUNK", "ENGINES", "clearance", "engine_of", "screen"]
+__all__ = ["CHUNK", "ENGINES", "clearance", "engine_of", "pose_stack", "screen"]
 
 #: Poses per chunk: numpy's temporaries stay in cache at 1e4 (about 5 MB of them); the compiled
 #: kernel keeps no temporaries, so it takes bigger chunks (:func:`_chunk`).
@@ -38,7 +38,8 @@ def engine_of(engine: str) -> str:
     return engine
 
 
-def _stack(q: ArrayLike, arm: Arm) -> tuple[np.ndarray, bool]:
+def pose_stack(q: ArrayLike, arm: Arm) -> tuple[np.ndarray, bool]:
+    """``q`` as an (N, n) stack (:func:`yumi_pin.kinematics.stacked.joint_stack`); whether it was one pose."""
     try:
         single = np.ndim(q) == 1
     except ValueError:  # ragged: joint_stack says what is wrong
@@ -84,7 +85,7 @@ def screen(
         raise ValueError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
     t = tolerance(tol, tol_deg)
     which = engine_of(engine)
-    stack, single = _stack(q, arm)
+    stack, single = pose_stack(q, arm)
     size = _chunk(chunk, which)
     bound = screen_bound(arm)
     kernel = kernels.numba_flags if which == "numba" else kernels.numpy_flags
@@ -108,7 +109,7 @@ def clearance(
     if arm.nq < 6:
         raise ValueError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
     which = engine_of(engine)
-    stack, single = _stack(q, arm)
+    stack, single = pose_stack(q, arm)
     size = _chunk(chunk, which)
     bound = screen_bound(arm)
     measures = kernels.numba_measures if which == "numba" else kernels.numpy_measures

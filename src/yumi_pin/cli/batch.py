@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import itertools
 import sys
 from collections.abc import Iterator
 from pathlib import Path
@@ -108,7 +109,7 @@ def classify_file(args: argparse.Namespace, kind: str) -> int:
     with open_output(args.output) as out, progress_bar(count_poses(args.file), args.quiet) as advance:
         writer = make_writer(kind, out, len(first.q[0]))
         try:
-            for chunk in _chain(first, chunks):
+            for chunk in itertools.chain([first], chunks):
                 result = classify_batch(
                     chunk.q, tol_deg=args.tol_deg, engine=engine, workers=args.workers, progress=advance
                 )
@@ -116,11 +117,6 @@ def classify_file(args: argparse.Namespace, kind: str) -> int:
         finally:
             writer.close()
     return 0
-
-
-def _chain(first, rest):
-    yield first
-    yield from rest
 
 
 def _read_path(args: argparse.Namespace):
