@@ -8,6 +8,7 @@ from pathlib import Path
 from xml.etree import ElementTree
 
 import numpy as np
+import pytest
 
 from yumi_pin import (
     arm_angle_geometry,
@@ -100,7 +101,19 @@ def test_readme_python_example_runs(tmp_path, monkeypatch):
         exec(compile(block, "README.md", "exec"), {})
 
 
-def test_readme_screenshot_exists_and_is_a_png():
+def test_readme_images_exist_and_are_pngs():
     text = (REPO / "README.md").read_text(encoding="utf-8")
-    (image,) = re.findall(r"!\[[^\]]*\]\((docs/images/[^)]+\.png)\)", text)
-    assert (REPO / image).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    images = re.findall(r"!\[[^\]]*\]\((docs/images/[^)]+\.png)\)", text)
+    assert "docs/images/fig2c.png" in images and "docs/images/atlas-cases-yumi-iiwa.png" in images
+    for image in images:
+        assert (REPO / image).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", image
+
+
+def test_seed_audit_and_readme_comparison_match_the_code():
+    # runs every command of docs/seed-audit.md again (atlases, rank searches, escapes): about a minute
+    assert _page_module("audit_page").stale() == []
+
+
+def test_other_arms_page_matches_the_code():
+    pytest.importorskip("example_robot_data")  # the robots extra; .ci/run installs it
+    assert _page_module("other_arms_page").stale() == []

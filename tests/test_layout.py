@@ -22,12 +22,13 @@ LAYERS = [
     {"singularities"},
     {"inverse"},
     {"batch"},
+    {"atlas"},
     {"seed"},
     {"viz"},
     {"cli"},
 ]
 #: The analysis: it must not know which arm it analyses.
-ANALYSIS = ("geometry", "kinematics", "redundancy", "singularities", "inverse", "batch")
+ANALYSIS = ("geometry", "kinematics", "redundancy", "singularities", "inverse", "batch", "atlas")
 
 
 def _part(path: Path) -> str:

@@ -22,7 +22,7 @@ try:
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0+unknown"
 
-from yumi_pin.arms import YUMI, Arm, DHRow, Joint, urdf_string, write_urdf
+from yumi_pin.arms import IIWA, YUMI, Arm, DHRow, Joint, urdf_string, write_urdf
 from yumi_pin.batch import BatchClassification, PathReport, check_path, classify_batch, clearance, screen
 from yumi_pin.errors import (
     AlgorithmicSingularityError,
@@ -89,6 +89,7 @@ from yumi_pin.singularities import (
     Classification,
     ConfigLabel,
     KinematicLimitation,
+    LowestRank,
     Wrench,
     algorithmic_singularities,
     circuits,
@@ -97,6 +98,7 @@ from yumi_pin.singularities import (
     jacobian_minor,
     kinematic_limitation,
     lost_motion,
+    lowest_rank,
     nearest_singular,
 )
 from yumi_pin.tolerances import ALGORITHMIC_TOL, TOL, TOL_DEG
@@ -104,6 +106,7 @@ from yumi_pin.vocabulary import AlgorithmicName, Convention, Reference, Relation
 
 __all__ = [
     "ALGORITHMIC_TOL",
+    "IIWA",
     "TOL",
     "TOL_DEG",
     "UNLISTED_SINGULAR_DEG",
@@ -132,6 +135,7 @@ __all__ = [
     "KinematicLimitation",
     "Line",
     "LineRelation",
+    "LowestRank",
     "PaperExample",
     "PathReport",
     "Plane",
@@ -179,6 +183,7 @@ __all__ = [
     "load_model",
     "load_models",
     "lost_motion",
+    "lowest_rank",
     "matrix_to_rpy",
     "move_arm_angle",
     "nearest_singular",

@@ -50,6 +50,7 @@ class RelationKind(Vocabulary):
     PENCILS = "two planar pencils with a common line"
     REGULUS = "belong to a regulus"
     CONGRUENCE = "concurrent with two skew lines"
+    BUNDLE_PLANE = "through one point or in one plane through it"  # a degenerate congruence (the iiwa)
     COMPLEX = "belong to a linear complex"
     DEPENDENT = "dependent"  # none of the above was recognised (numerically degenerate)
 

@@ -235,6 +235,9 @@ CLASSIFY_OPTIONS = [
     ["--engine", st.sampled_from(["auto", "numba", "numpy"])],
     ["--tol-deg", st.sampled_from(["0", "0.3", "1", "5"])],
     ["--output", st.sampled_from(["out.txt", "-"])],
+    ["--arm", st.sampled_from(["yumi", "iiwa", "kuka", "yumi,iiwa"])],
+    ["--urdf", st.sampled_from(["missing.urdf", "bad.urdf", ""])],
+    ["--base", st.sampled_from(["base_link", "nope"])],
 ]
 PATH_OPTIONS = [
     ["--json"],
@@ -245,6 +248,9 @@ PATH_OPTIONS = [
     ["--plot", st.sampled_from(["p.png", "p.svg", "p.txt"])],
     ["--samples", st.sampled_from(["s.csv", "-"])],
     ["--engine", st.sampled_from(["numpy", "auto"])],
+    ["--arm", st.sampled_from(["yumi", "iiwa", "kuka"])],
+    ["--urdf", st.sampled_from(["missing.urdf", "bad.urdf"])],
+    ["--tip", st.sampled_from(["tool0", "nope"])],
 ]
 
 
@@ -281,6 +287,7 @@ def fuzz_files(tmp_path_factory):
         "t,q1,q2,q3,q4,q5,q6,q7\n" + "".join(f"{i},{','.join(map(str, r))}\n" for i, r in enumerate(q))
     )
     np.save(folder / "p.npy", np.radians(q))
+    (folder / "bad.urdf").write_text("<robot name='x'><link name='a'/>\n<joint name='j' type='revolute'>")
     return folder
 
 

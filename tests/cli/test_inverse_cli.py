@@ -640,6 +640,8 @@ ESCAPE_OPTIONS = {
     "--reference": (1, st.sampled_from(["z", "y", "axis1", "1,0,0", "0,0.6,0.8"])),
     "--json": (0, NONE),
     "--rapid": (0, NONE),
+    "--arm": (1, st.sampled_from(["yumi", "iiwa", "kuka"])),
+    "--urdf": (1, st.sampled_from(["missing.urdf", ""])),
 }
 angle = st.one_of(
     st.floats(-200, 200).map(repr),

@@ -54,7 +54,11 @@ class Arm:
     - ``redundant_joint``: the joint left out of J in ABB's third configuration boundary
       (``det J_-k = 0``), or None;
     - ``urdf_name``, ``urdf_file``, ``urdf_comment``, ``effort``: for the generated URDF (the
-      committed file's name under ``urdf/``, or None for an arm the package does not ship).
+      committed file's name under ``urdf/``, or None for an arm the package does not ship);
+    - ``urdf_base_pose``, ``urdf_tip_pose``: for an arm imported by :meth:`from_urdf`, the
+      placement of F0 in the source URDF's base link and of the source URDF's tip link in F_n, 4x4
+      homogeneous matrices (metres) as tuples of 4 rows of 4 floats; None means identity (and is
+      what every other arm has). :meth:`urdf_tip_in_base` applies them.
     """
 
     name: str
@@ -75,6 +79,8 @@ class Arm:
     urdf_file: str | None = None
     urdf_comment: str = ""
     effort: float = EFFORT_PLACEHOLDER
+    urdf_base_pose: tuple[tuple[float, ...], ...] | None = None
+    urdf_tip_pose: tuple[tuple[float, ...], ...] | None = None
 
     def __post_init__(self) -> None:
         problems = checks.problems(self)
@@ -194,7 +200,35 @@ class Arm:
         """The DH frames F0..Fn at ``q`` (rad) as a plain numpy product (Eq. 2): (nq + 1, 4, 4)."""
         return dh_frames(self.joint_vector(q), self.dh)
 
+    def urdf_tip_in_base(self, q: ArrayLike) -> np.ndarray:
+        """The source URDF's tip link in its base link at ``q`` (rad), (4, 4), metres:
+        ``urdf_base_pose @ F_n(q) @ urdf_tip_pose`` (for an arm not imported from a URDF, F_n in F0)."""
+        base = np.eye(4) if self.urdf_base_pose is None else np.array(self.urdf_base_pose, dtype=float)
+        tip = np.eye(4) if self.urdf_tip_pose is None else np.array(self.urdf_tip_pose, dtype=float)
+        return base @ self.dh_frames(q)[-1] @ tip
+
     # ---- construction ----------------------------------------------------------------------
+
+    @classmethod
+    def from_urdf(
+        cls, path, base: str | None = None, tip: str | None = None, *, name: str | None = None
+    ) -> Arm:
+        """An arm (DH form) of the serial chain from link ``base`` to link ``tip`` of the URDF file
+        ``path``, read by Pinocchio's parser: :func:`yumi_pin.arms.urdf_import.arm_from_urdf`.
+
+        Joint i's signed URDF axis is the z axis of F_(i-1), so joint values (rad) are the URDF's.
+        F0 is the base link when its z axis lies on axis 1, F_n the tip link when its z axis lies on
+        the last axis; otherwise :attr:`urdf_base_pose` (F0 in the base link) and
+        :attr:`urdf_tip_pose` (the tip link in F_n) say where they are, and
+        :meth:`urdf_tip_in_base` gives the tip link in the base link. Kept from the file: joint
+        names, limits (continuous joints: -2 pi .. 2 pi) and speeds; other joints of the file are held
+        at Pinocchio's neutral configuration. Default base: the root link; default tip: the end of
+        the one chain of revolute joints (see ``arm_from_urdf``). Lengths in metres, angles in
+        radians. Raises ``URDFImportError`` (a ``ValueError``) naming the file and the problem.
+        """
+        from yumi_pin.arms.urdf_import import arm_from_urdf  # lazily: that module imports this one
+
+        return arm_from_urdf(path, base, tip, name=name)
 
     @classmethod
     def from_dh(

@@ -5,13 +5,14 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from yumi_pin.arms.arm import Arm
+from yumi_pin.arms.iiwa import IIWA
 from yumi_pin.arms.yumi import YUMI
 from yumi_pin.immutable import ReadOnlyMapping
 
 __all__ = ["ARMS", "resolve"]
 
 #: The built-in arms by name (read-only).
-ARMS: Mapping[str, Arm] = ReadOnlyMapping({YUMI.name: YUMI})
+ARMS: Mapping[str, Arm] = ReadOnlyMapping({YUMI.name: YUMI, IIWA.name: IIWA})
 
 
 def resolve(arm: Arm | str | None) -> Arm:

@@ -212,7 +212,9 @@ def check_path(
         tol, tol_deg: the classification tolerance (default 0.3 deg).
         jump: an arm-angle change between consecutive samples above this (rad) is a jump.
         convention, reference: of the arm angle (:func:`yumi_pin.arm_angle`).
-        arm: the arm (default YuMi); it needs an arm angle and configuration labels.
+        arm: the arm (default YuMi). An arm without an arm angle (:attr:`yumi_pin.Arm.arm_angle`)
+            gets NaN arm angles and algorithmic measures; one without configuration labels (the
+            iiwa, an arm from a URDF) gets zeros, so no configuration changes.
         engine, workers: the batch engine's (:func:`classify_batch`).
         progress: called with the number of samples finished (twice per sample: classification,
             then the algorithmic measures).
@@ -234,7 +236,8 @@ def check_path(
     n = len(stack)
     times, timed = _times(t, n)
     measures = {str(name): np.full(n, np.nan) for name in ALGORITHMIC_NAMES}
-    for i, row in enumerate(stack):
+    has_angle = arm.arm_angle is not None and arm.wcp is not None
+    for i, row in enumerate(stack if has_angle else ()):
         found = algorithmic_singularities(row, convention, reference, arm=arm).measures
         for name in ALGORITHMIC_NAMES:
             measures[str(name)][i] = found[name]
@@ -242,8 +245,9 @@ def check_path(
             progress(256)
     if progress is not None and n % 256:
         progress(n % 256)
-    config = stacked_config_labels(stack, arm=arm) if n else np.zeros((0, 3), int)
-    psi = stacked_arm_angle(stack, convention, reference, arm=arm) if n else np.zeros(0)
+    labelled = None not in (arm.shoulder, arm.wrist, arm.redundant_joint)
+    config = stacked_config_labels(stack, arm=arm) if n and labelled else np.zeros((n, 3), int)
+    psi = stacked_arm_angle(stack, convention, reference, arm=arm) if n and has_angle else np.full(n, np.nan)
     margins = np.minimum(stack - arm.lower, arm.upper - stack)
     return PathReport(
         t=times,

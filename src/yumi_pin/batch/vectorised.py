@@ -30,7 +30,7 @@ from yumi_pin.kinematics.stacked import joint_stack, stacked_screws
 from yumi_pin.singularities import nearest_singular
 from yumi_pin.validation import non_negative
 
-__all__ = ["verdicts"]
+__all__ = ["nearest_singular_rows", "verdicts"]
 
 _EPS = float(np.finfo(float).eps)
 #: A solve is skipped when its answer is provably this much (rad) beyond the tolerance.
@@ -174,6 +174,16 @@ def _nearest_singular(arm: Arm, q: np.ndarray, corank: int) -> tuple[np.ndarray,
         f_tol=tl.SINGULAR_F_TOL, stall=tl.STALL_F_TOL,
     )  # fmt: skip
     return x, ok
+
+
+def nearest_singular_rows(arm: Arm | None, q: np.ndarray, corank: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`yumi_pin.singularities.nearest_singular` of every row of ``q`` (B, n; rad) at once, the
+    same solve: the poses (B, n; rad) and whether each converged (B,)."""
+    arm = resolve(arm)
+    q = np.array(q, dtype=float).reshape(-1, arm.nq)
+    if not len(q):
+        return q.copy(), np.zeros(0, dtype=bool)
+    return _nearest_singular(arm, q, corank)
 
 
 def _nearest_with_circuits(arm: Arm, q: np.ndarray, sets: list[Sets]) -> tuple[np.ndarray, np.ndarray]:

@@ -13,7 +13,7 @@ import sys
 from collections.abc import Sequence
 
 from yumi_pin import __version__
-from yumi_pin.cli import batch, inverse, kinematics, model, singularities, viz
+from yumi_pin.cli import atlas, batch, inverse, kinematics, model, rank, singularities, viz
 from yumi_pin.cli.args import Parser, UsageError, one_line
 
 __all__ = ["build_parser", "main"]
@@ -33,9 +33,11 @@ def build_parser() -> argparse.ArgumentParser:
     kinematics.add_commands(sub)  # fk, arm-angle
     singularities.add_classify(sub)
     batch.add_commands(sub)  # check-path
+    atlas.add_commands(sub)  # atlas
     inverse.add_commands(sub)  # ik, arm-angles, escape
     viz.add_commands(sub)  # show, gallery
     model.add_commands(sub)  # urdf, joints
+    rank.add_commands(sub)  # lowest-rank
     return parser
 
 

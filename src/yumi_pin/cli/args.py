@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from yumi_pin.arms import YUMI, Arm
+from yumi_pin.arms import ARMS, YUMI, Arm
 from yumi_pin.redundancy import REFERENCES
 from yumi_pin.tolerances import TOL_DEG
 
@@ -23,8 +23,10 @@ __all__ = [
     "Parser",
     "UsageError",
     "accept_negative_numbers",
+    "add_arm",
     "add_reference",
     "add_tol",
+    "arm_of",
     "fixed",
     "non_negative",
     "parse_pose",
@@ -147,6 +149,41 @@ def add_tol(p: argparse.ArgumentParser) -> None:
         help="singular within this joint-space distance (deg) of an exactly singular pose "
         f"(default {TOL_DEG:g})",
     )
+
+
+def add_arm(p: argparse.ArgumentParser) -> None:
+    """``--arm NAME`` (a built-in arm) or ``--urdf PATH [--base LINK] [--tip LINK]`` (any serial
+    revolute chain of a URDF file, :meth:`yumi_pin.Arm.from_urdf`); YuMi by default."""
+    group = p.add_argument_group("arm (default: YuMi)")
+    group.add_argument("--arm", metavar="NAME", help=f"a built-in arm: {', '.join(ARMS)} (default yumi)")
+    group.add_argument("--urdf", metavar="PATH", help="the arm is the revolute chain of this URDF file")
+    group.add_argument(
+        "--base", metavar="LINK", help="with --urdf: the chain's base link (default: the root)"
+    )
+    group.add_argument("--tip", metavar="LINK", help="with --urdf: the chain's tip link (default: its end)")
+
+
+def arm_of(args: argparse.Namespace) -> Arm:
+    """The arm that ``--arm`` / ``--urdf --base --tip`` (:func:`add_arm`) name; :class:`UsageError`
+    for a mistake, naming it (a URDF file's problems name the file and the line)."""
+    name, urdf = getattr(args, "arm", None), getattr(args, "urdf", None)
+    base, tip = getattr(args, "base", None), getattr(args, "tip", None)
+    if urdf is None:
+        if base is not None or tip is not None:
+            raise UsageError("--base and --tip go with --urdf PATH")
+        if name is None:
+            return YUMI
+        if name not in ARMS:
+            raise UsageError(f"--arm {name!r}: the built-in arms are {', '.join(ARMS)} (or give --urdf PATH)")
+        return ARMS[name]
+    if name is not None:
+        raise UsageError("give --arm NAME or --urdf PATH, not both")
+    if not urdf.strip():
+        raise UsageError("--urdf needs a file name")
+    try:
+        return Arm.from_urdf(urdf, base=base, tip=tip)
+    except ValueError as exc:
+        raise UsageError(f"--urdf: {exc}") from None
 
 
 def add_reference(p: argparse.ArgumentParser) -> None:

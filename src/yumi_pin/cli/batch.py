@@ -15,6 +15,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TextIO
 
+from yumi_pin.arms import YUMI, Arm
 from yumi_pin.batch import classify_batch
 from yumi_pin.batch.screening import ENGINES, engine_of
 from yumi_pin.cli.args import UsageError, non_negative
@@ -101,17 +102,22 @@ def _engine(name: str) -> str:
         raise UsageError(str(exc)) from None
 
 
-def classify_file(args: argparse.Namespace, kind: str) -> int:
+def classify_file(args: argparse.Namespace, kind: str, arm: Arm = YUMI) -> int:
     """``classify --file``: every pose of the file, through the batch engine, written as ``kind``."""
     engine = _engine(args.engine)
-    chunks = iter_pose_chunks(args.file, args.rad)
+    chunks = iter_pose_chunks(args.file, args.rad, arm)
     first = next(chunks)  # a file that is unreadable from the start fails before anything is written
     with open_output(args.output) as out, progress_bar(count_poses(args.file), args.quiet) as advance:
         writer = make_writer(kind, out, len(first.q[0]))
         try:
             for chunk in itertools.chain([first], chunks):
                 result = classify_batch(
-                    chunk.q, tol_deg=args.tol_deg, engine=engine, workers=args.workers, progress=advance
+                    chunk.q,
+                    tol_deg=args.tol_deg,
+                    arm=arm,
+                    engine=engine,
+                    workers=args.workers,
+                    progress=advance,
                 )
                 writer.write(chunk.labels, result)
         finally:
@@ -119,10 +125,10 @@ def classify_file(args: argparse.Namespace, kind: str) -> int:
     return 0
 
 
-def _read_path(args: argparse.Namespace):
+def _read_path(args: argparse.Namespace, arm: Arm):
     import numpy as np
 
-    chunks = list(iter_pose_chunks(args.file, args.rad, time_column=True))
+    chunks = list(iter_pose_chunks(args.file, args.rad, arm, time_column=True))
     q = np.concatenate([c.q for c in chunks])
     times = [c.t for c in chunks]
     t = None if any(x is None for x in times) else np.concatenate(times)
@@ -135,14 +141,16 @@ def check_path_command(args: argparse.Namespace) -> int:
     import math
 
     from yumi_pin.batch import check_path
+    from yumi_pin.cli.args import arm_of
     from yumi_pin.cli.batch_output import path_summary, plot_path_report, write_samples
 
     engine = _engine(args.engine)
+    arm = arm_of(args)
     if args.plot is not None:
         from yumi_pin.cli.args import plot_path
 
         plot_path(args.plot)  # checked before the work
-    q, t = _read_path(args)
+    q, t = _read_path(args, arm)
     with progress_bar(2 * len(q), args.quiet, "steps") as advance:
         try:
             report = check_path(
@@ -150,6 +158,7 @@ def check_path_command(args: argparse.Namespace) -> int:
                 t,
                 tol_deg=args.tol_deg,
                 jump=math.radians(args.jump_deg),
+                arm=arm,
                 engine=engine,
                 workers=args.workers,
                 progress=advance,
@@ -170,7 +179,7 @@ def check_path_command(args: argparse.Namespace) -> int:
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
     """Register ``check-path``."""
-    from yumi_pin.cli.args import add_tol
+    from yumi_pin.cli.args import add_arm, add_tol
 
     p = sub.add_parser(
         "check-path",
@@ -197,4 +206,5 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "--json", action="store_true", help="print the report as JSON (with every sample unless --samples)"
     )
     add_batch_options(p)
+    add_arm(p)
     p.set_defaults(func=check_path_command)

@@ -14,7 +14,15 @@ import sys
 import numpy as np
 import pinocchio as pin
 
-from yumi_pin.cli.args import UsageError, accept_negative_numbers, add_reference, parse_pose, parse_reference
+from yumi_pin.cli.args import (
+    UsageError,
+    accept_negative_numbers,
+    add_arm,
+    add_reference,
+    arm_of,
+    parse_pose,
+    parse_reference,
+)
 from yumi_pin.cli.inverse_output import (
     dumps,
     plot_path,
@@ -203,6 +211,9 @@ def _progress():
 
 
 def _cmd_escape(args: argparse.Namespace) -> int:
+    arm = arm_of(args)
+    if arm.name != "yumi" and (args.rapid or args.jointtarget is not None):
+        raise UsageError("--rapid and --jointtarget are RAPID, for YuMi only")
     if args.jointtarget is not None:
         if args.q:
             raise UsageError("give the joint values or --jointtarget, not both")
@@ -213,7 +224,7 @@ def _cmd_escape(args: argparse.Namespace) -> int:
         except RapidError as exc:
             raise UsageError(str(exc)) from None
     else:
-        q = parse_pose(args.q, args.rad)
+        q = parse_pose(args.q, args.rad, arm)
     clearance = _numbers([args.clearance], 1, "--clearance", "degrees")[0]
     if not 0 < clearance <= 90:
         raise UsageError(f"--clearance must be more than 0 and at most 90 degrees, got {args.clearance}")
@@ -224,6 +235,7 @@ def _cmd_escape(args: argparse.Namespace) -> int:
             args.convention,
             parse_reference(args.reference),
             other_solutions=not args.no_jump,
+            arm=arm,
         )
     except ValueError as exc:
         raise UsageError(str(exc)) from None
@@ -288,4 +300,5 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     _add_arm_angle_options(p)
     p.add_argument("--rapid", action="store_true", help="print the result as a jointtarget too")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    add_arm(p)
     p.set_defaults(func=_cmd_escape)

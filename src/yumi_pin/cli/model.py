@@ -7,18 +7,19 @@ import json
 import math
 import sys
 
-from yumi_pin.arms import YUMI, urdf_string, write_urdf
-from yumi_pin.cli.args import UsageError
+from yumi_pin.arms import urdf_string, write_urdf
+from yumi_pin.cli.args import UsageError, add_arm, arm_of
 
 __all__ = ["add_commands"]
 
 
 def _cmd_urdf(args: argparse.Namespace) -> int:
+    arm = arm_of(args)
     if args.output is None or args.output == "-":
-        sys.stdout.write(urdf_string())
+        sys.stdout.write(urdf_string(arm))
         return 0
     try:
-        path = write_urdf(args.output)
+        path = write_urdf(args.output, arm)
     except OSError as exc:
         raise UsageError(f"cannot write {args.output}: {exc.strerror or exc}") from None
     print(f"wrote {path}", file=sys.stderr)
@@ -26,6 +27,7 @@ def _cmd_urdf(args: argparse.Namespace) -> int:
 
 
 def _cmd_joints(args: argparse.Namespace) -> int:
+    arm = arm_of(args)
     rows = [
         {
             "joint": j.number,
@@ -35,16 +37,18 @@ def _cmd_joints(args: argparse.Namespace) -> int:
             "upper_deg": math.degrees(j.upper),
             "max_speed_deg_s": math.degrees(j.velocity),
         }
-        for j in YUMI.joints
+        for j in arm.joints
     ]
     if args.json:
         print(json.dumps(rows))
         return 0
-    print(f"{'joint':>5} {'ABB axis':>8}  {'URDF name':<9} {'lower':>8} {'upper':>8} {'speed':>8}")
-    print(f"{'':>5} {'':>8}  {'':<9} {'(deg)':>8} {'(deg)':>8} {'(deg/s)':>8}")
+    axis = "ABB axis" if arm.name == "yumi" else "axis"
+    w = max(9, *(len(r["name"]) for r in rows))
+    print(f"{'joint':>5} {axis:>8}  {'URDF name':<{w}} {'lower':>8} {'upper':>8} {'speed':>8}")
+    print(f"{'':>5} {'':>8}  {'':<{w}} {'(deg)':>8} {'(deg)':>8} {'(deg/s)':>8}")
     for r in rows:
         print(
-            f"{r['joint']:>5} {r['abb_axis']:>8}  {r['name']:<9} {r['lower_deg']:>8.1f}"
+            f"{r['joint']:>5} {r['abb_axis']:>8}  {r['name']:<{w}} {r['lower_deg']:>8.1f}"
             f" {r['upper_deg']:>8.1f} {r['max_speed_deg_s']:>8.0f}"
         )
     return 0
@@ -52,10 +56,14 @@ def _cmd_joints(args: argparse.Namespace) -> int:
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
     """Register ``urdf`` and ``joints``."""
-    p = sub.add_parser("urdf", help="write the generated URDF")
+    p = sub.add_parser(
+        "urdf", help="write the generated URDF (of YuMi, or of --arm / --urdf's chain in DH form)"
+    )
     p.add_argument("-o", "--output", metavar="PATH", help="file to write (default: standard output)")
+    add_arm(p)
     p.set_defaults(func=_cmd_urdf)
 
     p = sub.add_parser("joints", help="joint numbering, ABB axis names, limits and speeds")
     p.add_argument("--json", action="store_true", help="print a JSON array")
+    add_arm(p)
     p.set_defaults(func=_cmd_joints)

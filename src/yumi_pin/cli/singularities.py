@@ -7,7 +7,7 @@ import json
 
 import numpy as np
 
-from yumi_pin.cli.args import UsageError, accept_negative_numbers, add_tol, fixed, parse_pose
+from yumi_pin.cli.args import UsageError, accept_negative_numbers, add_arm, add_tol, arm_of, fixed, parse_pose
 from yumi_pin.cli.batch import add_batch_options, classify_file
 from yumi_pin.cli.batch_output import FORMATS
 from yumi_pin.seed import tables
@@ -46,14 +46,21 @@ def _cmd_tables(args: argparse.Namespace) -> int:
 
 
 def _classification_text(result: Classification) -> list[str]:
-    lines = [f"q1..q7 (deg):   {'  '.join(fixed(v) for v in np.degrees(result.q))}"]
+    n = len(result.q)
+    lines = [f"q1..q{n} (deg):   {'  '.join(fixed(v) for v in np.degrees(result.q))}"]
     if not result.singular:
         far = "none found" if result.distance_deg is None else f"{result.distance_deg:.3f} deg away"
         lines.append(
             f"regular (rank 6): no exactly singular pose within {result.tol_deg:g} deg (nearest: {far})"
         )
         return lines
-    kind = ", ".join(result.cases) if result.listed else "not one of the seed's cases (listed: false)"
+    if result.arm is not None and result.arm.cases is None:
+        kind = "the arm has no case catalogue (rank, circuits and lost motion below)"
+    elif result.listed:
+        kind = ", ".join(result.cases)
+    else:
+        whose = "the seed's" if result.arm is None or result.arm.name == "yumi" else "the arm's"
+        kind = f"not one of {whose} cases (listed: false)"
     lines.append(f"singular, rank {result.rank}: {kind}")
     lines.append(f"  exactly singular pose classified, {result.distance_deg:.4f} deg away (deg):")
     lines.append(f"    {'  '.join(fixed(v) for v in np.degrees(result.nearest))}")
@@ -74,13 +81,17 @@ def _classification_text(result: Classification) -> list[str]:
 
 def _cmd_classify(args: argparse.Namespace) -> int:
     kind = "json" if args.json else args.format
+    arm = arm_of(args)
     if args.file is not None:
         if args.q:
             raise UsageError("give either joint values or --file, not both")
-        return classify_file(args, kind or "table")
+        return classify_file(args, kind or "table", arm)
     if args.output is not None or kind not in (None, "table", "json"):
         raise UsageError("--output and --format csv/jsonl are for --file; one pose prints text or --json")
-    result = classify(parse_pose(args.q, args.rad), tol_deg=args.tol_deg)
+    try:
+        result = classify(parse_pose(args.q, args.rad, arm), tol_deg=args.tol_deg, arm=arm)
+    except ValueError as exc:  # an arm of fewer than six joints
+        raise UsageError(str(exc)) from None
     if kind == "json":
         print(json.dumps(result.to_dict()))
         return 0
@@ -118,4 +129,5 @@ def add_classify(sub: argparse._SubParsersAction) -> None:
     )  # fmt: skip
     p.add_argument("--output", metavar="PATH", help="with --file: write the results here (default stdout)")
     add_batch_options(p)
+    add_arm(p)
     p.set_defaults(func=_cmd_classify)

@@ -3,8 +3,10 @@
 A set of zero-pitch screws (lines) is linearly dependent only in a few geometric ways (Grassmann
 line geometry; the seed, Section 3): two lines coincide; three lines are parallel and coplanar, or
 concurrent and coplanar; four lines are coplanar, form two planar pencils with a common line, or
-belong to a regulus; five lines all meet two lines (a linear congruence); six lines belong to a
-linear complex. :func:`describe` finds which, from the lines themselves, and returns the points,
+belong to a regulus; five lines all meet two lines (a linear congruence), or, where the congruence
+degenerates, each passes through one point or lies in one plane through it (the iiwa's cases A and
+C: three wrist axes through the WCP, two shoulder axes in a plane through it); six lines belong to
+a linear complex. :func:`describe` finds which, from the lines themselves, and returns the points,
 planes and lines that show it, so that a test can check the seed's words and a drawing can show
 them. Lines are :class:`yumi_pin.geometry.Line` objects (unit direction, point; metres).
 """
@@ -140,6 +142,9 @@ def describe(axes: Sequence[int], lines: Sequence[Line], rtol: float = RELATION_
                 f"{names} are concurrent with two skew lines{extra}",
                 lines=named,
             )
+        degenerate = _bundle_and_plane(g, axes, lines)
+        if degenerate is not None:
+            return degenerate
     elif n == 6:
         return LineRelation(axes, RelationKind.COMPLEX, f"{names} belong to a linear complex")
     return LineRelation(axes, RelationKind.DEPENDENT, f"{names} are linearly dependent")
@@ -153,6 +158,40 @@ def _common_point(g: LineTests, lines: list[Line]) -> np.ndarray | None:
         if np.linalg.norm(np.cross(point - ln.point, ln.direction)) > g.length_tol:
             return None
     return point
+
+
+def _bundle_and_plane(g: LineTests, axes: tuple[int, ...], lines: list[Line]) -> LineRelation | None:
+    """Five lines of a degenerate linear congruence: three meet at a point W, the other two lie in a
+    plane P through W (then the pencil of lines through W in P meets all five)."""
+    for trio in (
+        (0, 1, 2),
+        (0, 1, 3),
+        (0, 1, 4),
+        (0, 2, 3),
+        (0, 2, 4),
+        (0, 3, 4),
+        (1, 2, 3),
+        (1, 2, 4),
+        (1, 3, 4),
+        (2, 3, 4),
+    ):
+        point = _common_point(g, [lines[i] for i in trio])
+        if point is None:
+            continue
+        pair = [k for k in range(5) if k not in trio]
+        plane = g.plane_of([lines[k] for k in pair])
+        if plane is None or not g.on_plane(point, plane):
+            continue
+        through, inside = _names([axes[i] for i in trio]), _names([axes[k] for k in pair])
+        return LineRelation(
+            axes,
+            RelationKind.BUNDLE_PLANE,
+            f"{_names(axes)} pass through one point or lie in one plane through it: {through} meet at "
+            f"W, {inside} lie in a plane P through W (a degenerate linear congruence)",
+            points={"W": point},
+            planes={"P": plane},
+        )
+    return None
 
 
 def _two_pencils(g: LineTests, axes: tuple[int, ...], lines: list[Line]) -> LineRelation | None:

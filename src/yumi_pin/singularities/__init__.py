@@ -20,6 +20,7 @@ from yumi_pin.singularities.config_labels import (
     kinematic_limitation,
 )
 from yumi_pin.singularities.dependencies import balanced_screws, circuits, screw_rank
+from yumi_pin.singularities.lowest_rank import LowestRank, lowest_rank
 from yumi_pin.singularities.nearest import nearest_singular, nearest_with_circuits
 from yumi_pin.singularities.projection import Projection, project
 from yumi_pin.singularities.wrench import Wrench, lost_motion
@@ -31,6 +32,7 @@ __all__ = [
     "Classification",
     "ConfigLabel",
     "KinematicLimitation",
+    "LowestRank",
     "Projection",
     "Wrench",
     "algorithmic_singularities",
@@ -42,6 +44,7 @@ __all__ = [
     "jacobian_minor",
     "kinematic_limitation",
     "lost_motion",
+    "lowest_rank",
     "nearest_singular",
     "nearest_with_circuits",
     "nearly_dependent",
