@@ -300,3 +300,41 @@ def test_elias_and_wen_s_poses_with_many_solutions(example, ours):
     assert len(matches(result, q)) == 1
     for p in published:  # every published solution is one of ours, to their 1e-6-rad polish
         assert len(matches(result, p, 2e-5)) == 1
+
+
+@pytest.mark.parametrize(
+    "q",
+    [
+        # its root lies in a thin strip where branch 3 has solutions between cell corners all just
+        # past the fold (q3 turns by pi across the cell): found by the deeper refinement of strips
+        (0.0, 1.5, 0.125, -1.6875, 0.0, -2.953125, 0.0),
+        # its root sits next to the seed's sign jump (h4 . e_r = 0): found by following the angle
+        # with its sign held
+        (0.0, 1.5, 0.25, -1.6875, 0.0, -2.9375, 0.0),
+    ],
+)
+def test_seed_convention_roots_the_grid_once_missed(q):
+    # found by tests/inverse/test_fuzz_inverse.py::test_ik_gives_back_any_joints
+    q = np.array(q)
+    for convention in ("seed", "abb"):
+        result = yumi_pin.ik(
+            yumi_pin.fk(q), yumi_pin.arm_angle(q, convention), convention, within_limits=False
+        )
+        assert min(np.abs(wrap(s.q - q)).max() for s in result) < 1e-9
+
+
+def test_on_the_iiwa_every_solution_is_exact_but_some_are_missed(rng):
+    # the solver runs on KUKA's iiwa (zero offsets) and every solution it returns is exact; it was
+    # built for YuMi, and within the iiwa's limits it misses about one pose in twenty (14 of 300 in
+    # a run while this was written, some near singular poses, some not): not complete there
+    iiwa = yumi_pin.IIWA
+    found = 0
+    for q in rng.uniform(iiwa.lower, iiwa.upper, size=(40, 7)):
+        pose, psi = yumi_pin.fk(q, arm=iiwa), yumi_pin.arm_angle(q, arm=iiwa)
+        result = yumi_pin.ik(pose, psi, arm=iiwa)
+        for s in result:
+            assert np.abs(yumi_pin.fk(s.q, arm=iiwa) - pose).max() < 1e-9
+            assert abs(wrap(yumi_pin.arm_angle(s.q, arm=iiwa) - psi)) < 1e-9
+            assert iiwa.within_limits(s.q)
+        found += any(np.abs(wrap(s.q - q)).max() < 1e-9 for s in result)
+    assert found >= 34

@@ -179,12 +179,16 @@ def target(
     return Target(rotation, w, z6, False, -np.cross(e, c), -c, reference), sine
 
 
-def psi_of(t: Target, h4: np.ndarray) -> np.ndarray:
+def psi_of(t: Target, h4: np.ndarray, sign: float | None = None) -> np.ndarray:
     """The arm angle (rad) of unit elbow-axis directions ``h4`` (N, 3) at the pose ``t``
-    (:func:`yumi_pin.arm_angle`'s formulas with S and W fixed by the pose)."""
+    (:func:`yumi_pin.arm_angle`'s formulas with S and W fixed by the pose).
+
+    The seed's angle takes its sign from ``h4 . e_r`` and so jumps from phi to -phi where that dot
+    product changes sign. With ``sign`` (+1 or -1) that factor is held fixed instead: a continuous
+    angle, equal to the seed's wherever ``sign(h4 . e_r)`` is ``sign`` (ignored for ABB's)."""
     if t.seed:
-        sign = np.sign(h4 @ t.reference)
-        return np.arctan2(sign * np.linalg.norm(np.cross(t.a2, h4), axis=-1), h4 @ t.a2)
+        factor = np.sign(h4 @ t.reference) if sign is None else sign
+        return np.arctan2(factor * np.linalg.norm(np.cross(t.a2, h4), axis=-1), h4 @ t.a2)
     return np.arctan2(h4 @ t.a1, h4 @ t.a2)
 
 

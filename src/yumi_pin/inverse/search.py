@@ -30,11 +30,18 @@ CELLS = 40
 #: (never more than MAX_STARTS starts in all).
 REFINE_SPREAD = 0.5
 REFINE_LEVELS = 2
+#: ... and a cell whose corners are all just past a fold of its branch up to FOLD_LEVELS times more:
+#: their closed-form joints are continuations, and a root in the thin strip of solutions between
+#: them (q3 turning by pi across the cell) needs starts closer to it.
+FOLD_LEVELS = 2
 MAX_STARTS = 6000
 #: Starts whose joints all agree to this (rad) are one start (the corners cells share).
 START_MERGE = 1e-9
 #: Extra grid values near 0 (rad), where a branch of the reduction folds over a thin strip.
 NEAR_ZERO = np.radians([0.1, 0.4, 1.0, 2.0, 3.5])
+#: How far past +-1 (the excess of an acos argument) a cell corner may be and still mark a fold
+#: of its branch inside the cell: the branch is then feasible in a strip between the corners.
+FOLD_SLACK = 0.05
 #: Keep away from q = +-pi, where the meeting points of the shoulder or wrist axes go to infinity.
 EDGE = 1e-3
 #: Newton on the full equations: iterations and the residual accepted (m, rad).
@@ -146,10 +153,19 @@ def _possible(values: np.ndarray, h2: np.ndarray, h6: np.ndarray, nonnegative: b
         return ((lo <= 0) & (hi >= 0)) | near
 
 
+def _seed_sign(t: Target, psi_target: float) -> float | None:
+    """For the seed's convention, the sign every solution's ``h4 . e_r`` has (that of the angle asked
+    for): the searches follow the continuous angle with that sign held (:func:`psi_of`), since the
+    seed's own jumps where the sign flips and can hide a root next to the jump; None for ABB's."""
+    return (1.0 if psi_target >= 0 else -1.0) if t.seed else None
+
+
 def roots(g: Grid, pose: np.ndarray, psi_target: float) -> np.ndarray:
     """Joint values (m, 7) of every solution found for the arm angle ``psi_target`` (rad); not merged."""
     h2, h6 = np.diff(g.q2), np.diff(g.q6)
-    r2 = wrap(g.psi - psi_target)
+    sign = _seed_sign(g.target, psi_target)
+    psi = g.psi if sign is None else sign * np.abs(g.psi)  # the seed's angle with its sign held
+    r2 = wrap(psi - psi_target)
     finite = np.isfinite(g.excess) & np.isfinite(r2)
     r2 = np.where(finite & (np.abs(r2) <= math.pi / 2), r2, np.nan)  # no candidate where r2 wraps
     r1 = np.where(finite, g.r1, np.nan)
@@ -159,16 +175,22 @@ def roots(g: Grid, pose: np.ndarray, psi_target: float) -> np.ndarray:
     # a cell across a fold of its branch (solutions at some corners, none at others): r2 runs like
     # a square root up to the fold and is clipped past it, so a root can sit in a strip thinner
     # than the cell; test r2 there with the clipped corners too (a continuous extension)
-    feasible = _corners(np.nan_to_num(excess, nan=np.inf) == 0)
-    fold = feasible.any(axis=0) & ~feasible.all(axis=0)
-    r2_all = np.where(finite, wrap(g.psi - psi_target), np.nan)
-    cand |= fold & r1_possible & _possible(r2_all, h2, h6)
+    corner_excess = _corners(np.nan_to_num(excess, nan=np.inf))
+    feasible = corner_excess == 0
+    # ... or a fold crossing the cell between corners all just past it (a strip of solutions that
+    # no corner samples): a corner within FOLD_SLACK of feasible counts
+    fold = (corner_excess <= FOLD_SLACK).any(axis=0) & ~feasible.all(axis=0)
+    r2_all = np.where(finite, wrap(psi - psi_target), np.nan)
+    at_fold = fold & r1_possible & _possible(r2_all, h2, h6)
+    cand |= at_fold
     b, i, j = np.nonzero(cand)
     if b.size == 0:
         return np.zeros((0, 7))
+    strip = at_fold & ~feasible.any(axis=0)  # no corner has solutions: a thin strip between them
+    deeper = strip[b, i, j]  # split up to FOLD_LEVELS more times
     lo2, hi2, lo6, hi6 = g.q2[i], g.q2[i + 1], g.q6[j], g.q6[j + 1]
     starts = []
-    for level in range(REFINE_LEVELS + 1):
+    for level in range(REFINE_LEVELS + FOLD_LEVELS + 1):
         pts = [(lo2, lo6), (hi2, lo6), (lo2, hi6), (hi2, hi6), (0.5 * (lo2 + hi2), 0.5 * (lo6 + hi6))]
         out = evaluate(
             g.structure,
@@ -182,14 +204,16 @@ def roots(g: Grid, pose: np.ndarray, psi_target: float) -> np.ndarray:
         # split it in four (near folds of the reduction and where axes line up)
         spread = np.max(np.abs(wrap(at[:4] - at[4:5])), axis=(0, 2))
         split = spread > REFINE_SPREAD
-        if level == REFINE_LEVELS or sum(len(x) for x in starts) > MAX_STARTS:
+        if level >= REFINE_LEVELS:
+            split &= deeper
+        if level == REFINE_LEVELS + FOLD_LEVELS or sum(len(x) for x in starts) > MAX_STARTS:
             split[:] = False
         starts.append(at[:, ~split].reshape(-1, 7))
         if not split.any():
             break
         b, lo2, hi2, lo6, hi6 = b[split], lo2[split], hi2[split], lo6[split], hi6[split]
         m2, m6 = 0.5 * (lo2 + hi2), 0.5 * (lo6 + hi6)
-        b = np.tile(b, 4)
+        b, deeper = np.tile(b, 4), np.tile(deeper[split], 4)
         lo2, hi2 = np.concatenate([lo2, m2, lo2, m2]), np.concatenate([m2, hi2, m2, hi2])
         lo6, hi6 = np.concatenate([lo6, lo6, m6, m6]), np.concatenate([m6, m6, hi6, hi6])
     start = np.concatenate(starts)
@@ -198,28 +222,31 @@ def roots(g: Grid, pose: np.ndarray, psi_target: float) -> np.ndarray:
     return polish(g.structure, g.target, pose, psi_target, start[first], g.window)
 
 
-def _psi_gradient(t: Target, h4: np.ndarray) -> np.ndarray:
-    """d psi / d h4 (N, 3) of :func:`psi_of` at fixed S and W."""
+def _psi_gradient(t: Target, h4: np.ndarray, sign: float | None = None) -> np.ndarray:
+    """d psi / d h4 (N, 3) of :func:`psi_of` (with its ``sign``) at fixed S and W."""
     if t.seed:
         c = np.clip(h4 @ t.a2, -1.0, 1.0)
         sine = np.sqrt(np.maximum(1.0 - c * c, 1e-300))
+        factor = np.sign(h4 @ t.reference) if sign is None else sign
         with np.errstate(all="ignore"):  # inf where h4 is along n: Newton drops that start
-            return -(np.sign(h4 @ t.reference) / sine)[:, None] * t.a2
+            return -(factor / sine)[..., None] * t.a2
     x, y = h4 @ t.a2, h4 @ t.a1
     r = np.maximum(x * x + y * y, 1e-300)
     return (x / r)[:, None] * t.a1 - (y / r)[:, None] * t.a2
 
 
 def residuals(s: Structure, t: Target, pose: np.ndarray, psi_target: float, q: np.ndarray):
-    """The frames, the 7 residuals (position m, rotation rad, arm angle rad) and the 7x7 Jacobian."""
+    """The frames, the 7 residuals (position m, rotation rad, arm angle rad) and the 7x7 Jacobian.
+    The seed's angle is followed with the sign of ``psi_target`` held (:func:`_seed_sign`)."""
     f = chain(s.rows, q)
     h4 = f[:, s.elbow_axis - 1, :3, 2]
-    res = np.concatenate([pose_errors(f, pose), wrap(psi_target - psi_of(t, h4))[:, None]], axis=1)
+    sign = _seed_sign(t, psi_target)
+    res = np.concatenate([pose_errors(f, pose), wrap(psi_target - psi_of(t, h4, sign))[:, None]], axis=1)
     z, o, p = f[:, :7, :3, 2], f[:, :7, :3, 3], f[:, 7, :3, 3]
     jac = np.zeros((len(q), 7, 7))
     jac[:, 0:3, :] = np.swapaxes(cross3(z, p[:, None, :] - o), 1, 2)
     jac[:, 3:6, :] = np.swapaxes(z, 1, 2)
-    grad = _psi_gradient(t, h4)
+    grad = _psi_gradient(t, h4, sign)
     k = s.elbow_axis - 1  # h4 turns with the joints before it
     jac[:, 6, :k] = np.einsum("nj,nij->ni", grad, cross3(z[:, :k], h4[:, None, :]))
     return f, res, jac
@@ -278,4 +305,8 @@ def polish(
         big = np.max(np.abs(step), axis=1)
         step *= np.where(big > MAX_STEP, MAX_STEP / np.maximum(big, 1e-300), 1.0)[:, None]
         q, prev = (q + step)[~bad], size[~bad]
-    return np.concatenate(done) if done else np.zeros((0, 7))
+    found = np.concatenate(done) if done else np.zeros((0, 7))
+    if t.seed and len(found):  # roots of the held-sign angle with the other sign are not the seed's
+        h4 = chain(s.rows, found)[:, s.elbow_axis - 1, :3, 2]
+        found = found[np.abs(wrap(psi_target - psi_of(t, h4))) < ROOT_TOL]
+    return found
