@@ -30,10 +30,12 @@ CELLS = 40
 #: (never more than MAX_STARTS starts in all).
 REFINE_SPREAD = 0.5
 REFINE_LEVELS = 2
-#: ... and a cell whose corners are all just past a fold of its branch up to FOLD_LEVELS times more:
-#: their closed-form joints are continuations, and a root in the thin strip of solutions between
-#: them (q3 turning by pi across the cell) needs starts closer to it.
+#: ... and a cell across a fold of its branch up to FOLD_LEVELS times more while a joint still
+#: turns by more than FLIP_SPREAD (rad) across it: the closed-form joints of the corners past the
+#: fold are continuations, and a root in a thin strip of solutions (q3 turning by pi across the
+#: cell) needs starts closer to it.
 FOLD_LEVELS = 2
+FLIP_SPREAD = 2.0
 MAX_STARTS = 6000
 #: Starts whose joints all agree to this (rad) are one start (the corners cells share).
 START_MERGE = 1e-9
@@ -186,8 +188,8 @@ def roots(g: Grid, pose: np.ndarray, psi_target: float) -> np.ndarray:
     b, i, j = np.nonzero(cand)
     if b.size == 0:
         return np.zeros((0, 7))
-    strip = at_fold & ~feasible.any(axis=0)  # no corner has solutions: a thin strip between them
-    deeper = strip[b, i, j]  # split up to FOLD_LEVELS more times
+    deeper = at_fold[b, i, j]  # split up to FOLD_LEVELS more times where joints flip across it
+    strip = (at_fold & ~feasible.any(axis=0))[b, i, j]  # no corner has solutions: a thin strip
     lo2, hi2, lo6, hi6 = g.q2[i], g.q2[i + 1], g.q6[j], g.q6[j + 1]
     starts = []
     for level in range(REFINE_LEVELS + FOLD_LEVELS + 1):
@@ -205,7 +207,7 @@ def roots(g: Grid, pose: np.ndarray, psi_target: float) -> np.ndarray:
         spread = np.max(np.abs(wrap(at[:4] - at[4:5])), axis=(0, 2))
         split = spread > REFINE_SPREAD
         if level >= REFINE_LEVELS:
-            split &= deeper
+            split &= deeper & ((spread > FLIP_SPREAD) | strip)
         if level == REFINE_LEVELS + FOLD_LEVELS or sum(len(x) for x in starts) > MAX_STARTS:
             split[:] = False
         starts.append(at[:, ~split].reshape(-1, 7))
@@ -213,7 +215,7 @@ def roots(g: Grid, pose: np.ndarray, psi_target: float) -> np.ndarray:
             break
         b, lo2, hi2, lo6, hi6 = b[split], lo2[split], hi2[split], lo6[split], hi6[split]
         m2, m6 = 0.5 * (lo2 + hi2), 0.5 * (lo6 + hi6)
-        b, deeper = np.tile(b, 4), np.tile(deeper[split], 4)
+        b, deeper, strip = np.tile(b, 4), np.tile(deeper[split], 4), np.tile(strip[split], 4)
         lo2, hi2 = np.concatenate([lo2, m2, lo2, m2]), np.concatenate([m2, hi2, m2, hi2])
         lo6, hi6 = np.concatenate([lo6, lo6, m6, m6]), np.concatenate([m6, m6, hi6, hi6])
     start = np.concatenate(starts)
