@@ -83,3 +83,16 @@ def drawn_pixels(png: Path) -> tuple[int, int]:
     row_median = np.median(view, axis=1, keepdims=True)  # the background varies by row only
     other = int(np.sum(np.any(np.abs(view - row_median) > 40, axis=-1)))
     return lit, other
+
+
+def option_lists(table, junk, max_clauses: int = 4):
+    """A hypothesis strategy for command-line tails: up to ``max_clauses`` clauses, each an option of
+    ``table`` (``[name, value strategy, ...]``, a value sometimes replaced by ``junk``) or a lone
+    ``junk`` word, flattened to one argv list. The CLI fuzz tests share it."""
+    from hypothesis import strategies as st
+
+    clause = st.one_of(
+        *[st.tuples(*[st.just(o[0]), *[st.one_of(v, junk) for v in o[1:]]]).map(list) for o in table],
+        junk.map(lambda v: [v]),
+    )
+    return st.lists(clause, max_size=max_clauses).map(lambda cs: [t for c in cs for t in c])

@@ -10,6 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from conftest import option_lists
 from yumi_pin import IIWA, urdf_string
 from yumi_pin.cli import main
 from yumi_pin.kinematics.model import urdf_path
@@ -105,13 +106,7 @@ ARM_OPTIONS = [
 @FUZZ
 @given(
     command=st.sampled_from(["urdf", "joints"]),
-    rest=st.lists(
-        st.one_of(
-            *[st.tuples(st.just(o[0]), *[st.one_of(v, junk) for v in o[1:]]).map(list) for o in ARM_OPTIONS],
-            junk.map(lambda v: [v]),
-        ),
-        max_size=4,
-    ).map(lambda cs: [t for c in cs for t in c]),
+    rest=option_lists(ARM_OPTIONS, junk),
 )
 def test_fuzz_the_arm_options(command, rest):
     out, err = io.StringIO(), io.StringIO()

@@ -15,6 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin as y
+from conftest import option_lists
 from yumi_pin.cli import main, poses
 from yumi_pin.seed import paper_example, paper_examples
 
@@ -254,14 +255,6 @@ PATH_OPTIONS = [
 ]
 
 
-def _options(table):
-    clause = st.one_of(
-        *[st.tuples(*[st.just(o[0]), *[st.one_of(v, junk) for v in o[1:]]]).map(list) for o in table],
-        junk.map(lambda v: [v]),
-    )
-    return st.lists(clause, max_size=4).map(lambda cs: [t for c in cs for t in c])
-
-
 def _fuzz(argv: list[str], cwd) -> None:
     out, err = io.StringIO(), io.StringIO()
     here = os.getcwd()
@@ -292,13 +285,13 @@ def fuzz_files(tmp_path_factory):
 
 
 @FUZZ
-@given(file=st.sampled_from(["p.csv", "p.npy", "missing.csv", ""]), rest=_options(CLASSIFY_OPTIONS))
+@given(file=st.sampled_from(["p.csv", "p.npy", "missing.csv", ""]), rest=option_lists(CLASSIFY_OPTIONS, junk))
 def test_fuzz_classify_file(fuzz_files, file, rest):
     _fuzz(["classify", "--file", file, *rest], fuzz_files)
 
 
 @FUZZ
-@given(file=st.sampled_from(["p.csv", "p.npy", "missing.csv"]), rest=_options(PATH_OPTIONS))
+@given(file=st.sampled_from(["p.csv", "p.npy", "missing.csv"]), rest=option_lists(PATH_OPTIONS, junk))
 def test_fuzz_check_path(fuzz_files, file, rest):
     _fuzz(["check-path", file, *rest], fuzz_files)
 

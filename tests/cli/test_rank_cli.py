@@ -12,6 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from conftest import option_lists
 from yumi_pin import IIWA, YUMI, lowest_rank
 from yumi_pin.cli import main
 
@@ -124,16 +125,8 @@ OPTIONS = [
 ]
 
 
-def _options():
-    clause = st.one_of(
-        *[st.tuples(*[st.just(o[0]), *[st.one_of(v, junk) for v in o[1:]]]).map(list) for o in OPTIONS],
-        junk.map(lambda v: [v]),
-    )
-    return st.lists(clause, max_size=4).map(lambda cs: [t for c in cs for t in c])
-
-
 @FUZZ
-@given(rest=_options())
+@given(rest=option_lists(OPTIONS, junk))
 def test_fuzz_lowest_rank(rest):
     # "--starts 2" first: a later --starts in ``rest`` overrides it, with few starts or junk
     argv = ["lowest-rank", "--starts", "2", *rest]

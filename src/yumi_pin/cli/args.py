@@ -33,6 +33,7 @@ __all__ = [
     "parse_reference",
     "port",
     "reference_label",
+    "whole_number",
 ]
 
 
@@ -123,6 +124,21 @@ def non_negative(unit: str):
             raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
         if not (math.isfinite(value) and value >= 0):
             raise argparse.ArgumentTypeError(f"{text!r} must be a finite, non-negative number of {unit}")
+        return value
+
+    return parse
+
+
+def whole_number(low: int, high: int, what: str):
+    """An argparse type: a whole number from ``low`` to ``high``; ``what`` names it in the error."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"{text!r}: {what} must be a whole number from {low} to {high}")
         return value
 
     return parse

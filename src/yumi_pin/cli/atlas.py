@@ -13,7 +13,7 @@ from pathlib import Path
 
 from yumi_pin.arms import ARMS, Arm
 from yumi_pin.atlas import atlas, default_slices
-from yumi_pin.cli.args import UsageError, add_arm, arm_of
+from yumi_pin.cli.args import UsageError, add_arm, arm_of, whole_number
 from yumi_pin.cli.atlas_output import plot_cases, plot_slices, write_report
 from yumi_pin.cli.batch import progress_bar
 
@@ -21,19 +21,6 @@ __all__ = ["add_commands"]
 
 #: Largest --samples (a sanity bound: 1e6 starts take hours).
 MAX_SAMPLES = 10**6
-
-
-def _count(low: int, high: int, what: str):
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-        if not low <= value <= high:
-            raise argparse.ArgumentTypeError(f"{text!r}: {what} must be from {low} to {high}")
-        return value
-
-    return parse
 
 
 def _arms(args: argparse.Namespace) -> list[Arm]:
@@ -148,14 +135,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     add_arm(p)
     p.add_argument(
         "--samples",
-        type=_count(1, MAX_SAMPLES, "--samples"),
+        type=whole_number(1, MAX_SAMPLES, "--samples"),
         default=300,
         metavar="N",
         help="random starts (default 300)",
     )
     p.add_argument(
         "--seed",
-        type=_count(0, 2**63 - 1, "--seed"),
+        type=whole_number(0, 2**63 - 1, "--seed"),
         default=0,
         metavar="S",
         help="seed of the starts (default 0)",
@@ -173,13 +160,17 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--slice-steps",
-        type=_count(3, 721, "--slice-steps"),
+        type=whole_number(3, 721, "--slice-steps"),
         default=61,
         metavar="N",
         help="grid values per swept joint in the slices (default 61)",
     )
     p.add_argument(
-        "--workers", type=_count(1, 1024, "--workers"), default=1, metavar="N", help="processes (default 1)"
+        "--workers",
+        type=whole_number(1, 1024, "--workers"),
+        default=1,
+        metavar="N",
+        help="processes (default 1)",
     )
     p.add_argument(
         "--dask",

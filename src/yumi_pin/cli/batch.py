@@ -18,7 +18,7 @@ from typing import TextIO
 from yumi_pin.arms import YUMI, Arm
 from yumi_pin.batch import classify_batch
 from yumi_pin.batch.screening import ENGINES, engine_of
-from yumi_pin.cli.args import UsageError, non_negative
+from yumi_pin.cli.args import UsageError, non_negative, whole_number
 from yumi_pin.cli.batch_output import make_writer
 from yumi_pin.cli.poses import count_poses, iter_pose_chunks
 
@@ -36,7 +36,7 @@ def add_batch_options(p: argparse.ArgumentParser) -> None:
     """``--workers``, ``--engine``, ``--quiet``: how the batch engine runs."""
     p.add_argument(
         "--workers",
-        type=_positive_int,
+        type=whole_number(1, 1024, "--workers"),
         default=1,
         metavar="N",
         help="processes for the full analysis of the poses screening flags (default 1)",
@@ -48,16 +48,6 @@ def add_batch_options(p: argparse.ArgumentParser) -> None:
         help="screening kernel: numba (compiled; the 'fast' extra) or numpy; auto picks numba when installed",
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
-
-
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if not 1 <= value <= 1024:
-        raise argparse.ArgumentTypeError(f"{text!r} must be a whole number from 1 to 1024")
-    return value
 
 
 @contextlib.contextmanager
