@@ -311,8 +311,11 @@ def test_elias_and_wen_s_poses_with_many_solutions(example, ours):
         # its root sits next to the seed's sign jump (h4 . e_r = 0): found by following the angle
         # with its sign held
         (0.0, 1.5, 0.25, -1.6875, 0.0, -2.9375, 0.0),
-        # a fold cell with q3 turning by pi across it: found by refining it further
+        # fold cells with q3 turning by pi across them: found by refining them further (the last
+        # two where the branch's region with solutions pinches to a line across the cell)
         (0.0, -1.75, 0.125, -1.65625, 0.0, -2.9375, 0.0),
+        (0.0, 1.5, 0.125, -1.65625, 0.0, -2.953125, 0.0),
+        (0.0, -1.65625, 0.125, -1.65625, 0.0, -2.9453125, 0.0),
     ],
 )
 def test_seed_convention_roots_the_grid_once_missed(q):

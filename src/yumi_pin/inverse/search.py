@@ -31,11 +31,11 @@ CELLS = 40
 REFINE_SPREAD = 0.5
 REFINE_LEVELS = 2
 #: ... and a cell across a fold of its branch up to FOLD_LEVELS times more while a joint still
-#: turns by more than FLIP_SPREAD (rad) across it: the closed-form joints of the corners past the
-#: fold are continuations, and a root in a thin strip of solutions (q3 turning by pi across the
-#: cell) needs starts closer to it.
+#: turns by more than FLIP_SPREAD (rad) across it, or no corner has solutions: the closed-form
+#: joints of the corners past the fold are continuations, and a root in a thin strip of solutions
+#: or a pinch of the branch (q3 turning by pi across the cell) needs starts closer to it.
 FOLD_LEVELS = 2
-FLIP_SPREAD = 2.0
+FLIP_SPREAD = 1.0
 MAX_STARTS = 6000
 #: Starts whose joints all agree to this (rad) are one start (the corners cells share).
 START_MERGE = 1e-9
