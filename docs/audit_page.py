@@ -90,6 +90,11 @@ class Claim:
         self.verdict = ""
         self.correction = ""
 
+    def run(self, *argv: str, note: str = ""):
+        """``yumi-pin ARGV --json`` (:func:`run`), its command line recorded with ``note``."""
+        self.commands.append(command(*argv, "--json") + (f"   # {note}" if note else ""))
+        return run(*argv)
+
     def markdown(self, number: int) -> str:
         lines = [f"### {number}. {self.says}", "", f"*{self.where}.*", "", "```"]
         lines += self.commands
@@ -110,8 +115,7 @@ def examples() -> Claim:
     c = Claim(
         "Tables 2 and 3, Section 3.3 and Fig. 4", "Each example pose is in its case (and Fig. 4 in none)"
     )
-    code, rows = run("tables")
-    c.commands.append(command("tables", "--json"))
+    code, rows = c.run("tables")
     agree = sum(r["agrees"] for r in rows)
     worst = max(r["distance_deg"] for r in rows if r["case"] != "Fig4")
     c.figures.append(f"{agree} of {len(rows)} printed poses agree with the seed (exit code {code}).")
@@ -127,8 +131,7 @@ def category_c() -> Claim:
     c = Claim("Section 3.3", "Category C: an example has q3 = q5 = 0 and q4 = -71.42 deg")
     ex = paper_example("C")
     argv = ["classify", *pose_args(ex.q_deg)]
-    _, d = run(*argv)
-    c.commands.append(command(*argv, "--json"))
+    _, d = c.run(*argv)
     q4 = d["nearest_deg"][3]
     c.figures.append(
         f"Rank {d['rank']}, cases {', '.join(d['cases'])}; the exactly singular pose is "
@@ -163,14 +166,12 @@ def combinations() -> Claim:
     ranks = {}
     for name, q in poses.items():
         argv = ["classify", *pose_args(q)]
-        _, d = run(*argv)
-        c.commands.append(command(*argv, "--json") + f"   # {name}")
+        _, d = c.run(*argv, note=name)
         ranks[name] = d["rank"]
         c.figures.append(f"{name} at {deg(q)} deg: rank {d['rank']}, cases {', '.join(d['cases'])}.")
     q17, converged = _c_plus_17()
     argv = ["classify", "--rad", "--tol-deg", "0", *[repr(float(v)) for v in np.radians(q17)]]
-    _, d = run(*argv)
-    c.commands.append(command(*argv, "--json") + "   # C with L1 = L7")
+    _, d = c.run(*argv, note="C with L1 = L7")
     c.figures.append(
         f"C with L1 = L7: the nearest pose to the seed's C example where both hold is {deg(q17)} deg "
         f"(solve converged: {converged}); there J has rank {d['rank']}, with circuits "
@@ -223,8 +224,7 @@ def lowest_rank_yumi() -> tuple[Claim, Claim]:
 def s2_to_s5() -> Claim:
     c = Claim("Section 3.4", "Joint screws S2, S3, S4 and S5 can never be linearly dependent")
     argv = ["lowest-rank", "--arm", "yumi", "--joints", "2,3,4,5", *LOWEST]
-    _, d = run(*argv)
-    c.commands.append(command(*argv, "--json"))
+    _, d = c.run(*argv)
     best = {s["k"]: s for s in d["searches"]}[1]
     if d["rank"] < d["full_rank"]:
         c.figures.append(
@@ -319,8 +319,7 @@ def avoidability() -> Claim:
     rows = []
     for case in ("A1a", "A1b", "B1a", "A2a", "B3b"):
         argv = ["escape", *pose_args(paper_example(case).q_deg)]
-        _, d = run(*argv)
-        c.commands.append(command(*argv, "--json") + f"   # {case}")
+        _, d = c.run(*argv, note=case)
         rows.append((case, d))
         c.figures.append(
             f"{case}: "
@@ -357,8 +356,7 @@ def category_c_arm_angle() -> Claim:
     left = 0
     for q in poses:
         argv = ["escape", "--no-jump", "--clearance", "0.1", *[f"{v:.6f}" for v in q]]
-        _, d = run(*argv)
-        c.commands.append(command(*argv, "--json"))
+        _, d = c.run(*argv)
         left += bool(d["escaped"])
         c.figures.append(
             f"C at {deg(q)} deg: "
@@ -366,8 +364,7 @@ def category_c_arm_angle() -> Claim:
             + " 0.1 deg from the singular set."
         )
     argv = ["escape", *[f"{v:.6f}" for v in x]]
-    _, d = run(*argv)
-    c.commands.append(command(*argv, "--json"))
+    _, d = c.run(*argv)
     c.figures.append(
         f"With other solutions allowed, the seed's C pose escapes by {d['motion']} to "
         f"{d['singular_distance_deg']:.2f} deg from the nearest singular pose."
@@ -387,8 +384,7 @@ def figure_4() -> Claim:
     c = Claim("Section 5 and Fig. 4", "The 'kinematic limitation' of Fig. 4 is not a singularity")
     ex = paper_example("Fig4")
     argv = ["classify", *pose_args(ex.q_deg)]
-    _, d = run(*argv)
-    c.commands.append(command(*argv, "--json"))
+    _, d = c.run(*argv)
     c.figures.append(
         f"Rank {d['rank']}, singular {d['singular']}; the nearest singular pose found is "
         f"{d['singular_distance_deg']:.2f} deg away."
@@ -408,8 +404,7 @@ def table4() -> list[Claim]:
             q[j - 1] = float(v)
         c = Claim("Section 6, Table 4", f"iiwa case {case} ({conditions}) has rank {rank}")
         argv = ["classify", "--arm", "iiwa", *pose_args(q)]
-        _, d = run(*argv)
-        c.commands.append(command(*argv, "--json"))
+        _, d = c.run(*argv)
         c.figures.append(
             f"At {deg(q, 0)} deg (free joints 30 deg, as in Fig. 5): rank {d['rank']}, cases "
             f"{', '.join(d['cases'])}, circuits "
@@ -442,8 +437,7 @@ def table4() -> list[Claim]:
     fixed_q = [30.0, 0.0, 0.0, 0.0, 0.0, 0.0, 30.0]
     c = Claim("Section 6, Table 4 (corrected)", "iiwa case ABCD with sin q3 = sin q5 = 0 has rank 3")
     argv = ["classify", "--arm", "iiwa", *pose_args(fixed_q)]
-    _, d = run(*argv)
-    c.commands.append(command(*argv, "--json"))
+    _, d = c.run(*argv)
     c.figures.append(f"At {deg(fixed_q, 0)} deg: rank {d['rank']}, cases {', '.join(d['cases'])}.")
     c.verdict = "holds" if d["rank"] == 3 else "does not hold"
     out.append(c)
@@ -453,8 +447,7 @@ def table4() -> list[Claim]:
 def iiwa_dofs() -> Claim:
     c = Claim("Section 6.1", "The iiwa can lose one, two or three DOFs")
     argv = ["lowest-rank", "--arm", "iiwa", *LOWEST]
-    _, d = run(*argv)
-    c.commands.append(command(*argv, "--json"))
+    _, d = c.run(*argv)
     c.commands.append(command("atlas", "--arm", "iiwa", *ATLAS, "--json"))
     a = _atlas("iiwa")
     c.figures.append(
@@ -472,8 +465,7 @@ def iiwa_avoidability() -> Claim:
     escaped = []
     for case, q in (("A", (30, 0, 90, 30, 30, 30, 30)), ("C", (30, 30, 30, 30, 90, 0, 30))):
         argv = ["escape", "--arm", "iiwa", *pose_args(q)]
-        _, d = run(*argv)
-        c.commands.append(command(*argv, "--json") + f"   # {case}")
+        _, d = c.run(*argv, note=case)
         tried = ", ".join(f"{k} {'-' if v is None else f'{v:.2f} deg'}" for k, v in d["attempts_deg"].items())
         c.figures.append(f"{case}: escaped by {d['motion']}; joint motion to 5 deg clear: {tried}.")
         escaped.append(d)

@@ -137,6 +137,12 @@ class Arm:
         tol = non_negative(tol, "tol", "radians")
         return bool(np.all(arr >= self.lower - tol) and np.all(arr <= self.upper + tol))
 
+    @property
+    def has_config_labels(self) -> bool:
+        """Whether the arm has what configuration labels need: a shoulder and a wrist joint
+        (:attr:`shoulder`, :attr:`wrist`) and a redundant joint (:attr:`redundant_joint`)."""
+        return None not in (self.shoulder, self.wrist, self.redundant_joint)
+
     # ---- frames ----------------------------------------------------------------------------
 
     @cached_property

@@ -245,7 +245,7 @@ def check_path(
             progress(256)
     if progress is not None and n % 256:
         progress(n % 256)
-    labelled = None not in (arm.shoulder, arm.wrist, arm.redundant_joint)
+    labelled = arm.has_config_labels
     config = stacked_config_labels(stack, arm=arm) if n and labelled else np.zeros((n, 3), int)
     psi = stacked_arm_angle(stack, convention, reference, arm=arm) if n and has_angle else np.full(n, np.nan)
     margins = np.minimum(stack - arm.lower, arm.upper - stack)

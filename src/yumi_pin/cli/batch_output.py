@@ -175,7 +175,7 @@ def path_summary(report, name: str) -> list[str]:
             )
         if len(report.config_changes) > 20:
             lines.append(f"  ... {len(report.config_changes) - 20} more (--json lists them all)")
-    elif None in (report.arm.shoulder, report.arm.wrist, report.arm.redundant_joint):
+    elif not report.arm.has_config_labels:
         lines.append(f"configuration: the arm {report.arm.name!r} has no configuration labels")
     else:
         label = _label(tuple(report.config[0].tolist())) if n else "-"

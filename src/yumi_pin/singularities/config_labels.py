@@ -56,7 +56,7 @@ class ConfigLabel(NamedTuple):
 def _label_joints(arm: Arm) -> tuple[int, int, int]:
     if arm.nq != 7:
         raise ValueError(f"configuration labels need a 7-joint arm; the arm {arm.name!r} has {arm.nq}")
-    if arm.shoulder is None or arm.wrist is None or arm.redundant_joint is None:
+    if not arm.has_config_labels:
         raise ValueError(
             f"the arm {arm.name!r} has no configuration labels (shoulder, wrist, redundant joint)"
         )
