@@ -24,6 +24,7 @@ import pages  # docs/pages.py, beside this script
 
 import yumi_pin
 from yumi_pin.cli import main as cli
+from yumi_pin.cli.args import fixed
 from yumi_pin.kinematics import as_state
 from yumi_pin.seed import paper_example
 from yumi_pin.singularities import nearest_with_circuits
@@ -68,11 +69,11 @@ def command(*argv: str) -> str:
 
 
 def deg(values, digits: int = 2) -> str:
-    return "(" + ", ".join(f"{v:.{digits}f}" for v in values) + ")"
+    return "(" + ", ".join(fixed(v, digits) for v in values) + ")"
 
 
 def pose_args(q_deg) -> list[str]:
-    return [f"{v:.2f}" for v in q_deg]
+    return [fixed(v, 2) for v in q_deg]
 
 
 def fig(x: float, digits: int = 3) -> str:

@@ -7,14 +7,11 @@ Run ``.venv/bin/python docs/classification_page.py`` to rewrite the blocks betwe
 from __future__ import annotations
 
 import sys
-from contextlib import redirect_stdout
-from io import StringIO
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pages  # docs/pages.py, beside this script
 
-from yumi_pin.cli import main as cli
 from yumi_pin.seed import UNLISTED_SINGULAR_DEG
 
 HERE = Path(__file__).resolve().parent
@@ -27,20 +24,13 @@ Q2_ZERO_UNLISTED, FACTS_UNLISTED = (
 )
 
 
-def _run(*argv: str) -> str:
-    out = StringIO()
-    with redirect_stdout(out):
-        cli(list(argv))
-    return "```text\n$ yumi-pin " + " ".join(argv) + "\n" + out.getvalue().rstrip() + "\n```"
-
-
 BLOCKS = {
-    "tables": lambda: _run("tables"),
-    "a2b": lambda: _run("classify", "30", "0", "100.28", "71.62", "10.92", "52.33", "30"),
-    "combination": lambda: _run("classify", "30", "0", "99.09", "34.29", "-80.53", "0", "30"),
-    "q2-zero-unlisted": lambda: _run("classify", *Q2_ZERO_UNLISTED),
-    "facts-unlisted": lambda: _run("classify", *FACTS_UNLISTED),
-    "fig4": lambda: _run("classify", "30", "-89.48", "17.32", "-62.73", "122", "80.72", "30"),
+    "tables": lambda: pages.command_block("tables"),
+    "a2b": lambda: pages.command_block("classify", "30", "0", "100.28", "71.62", "10.92", "52.33", "30"),
+    "combination": lambda: pages.command_block("classify", "30", "0", "99.09", "34.29", "-80.53", "0", "30"),
+    "q2-zero-unlisted": lambda: pages.command_block("classify", *Q2_ZERO_UNLISTED),
+    "facts-unlisted": lambda: pages.command_block("classify", *FACTS_UNLISTED),
+    "fig4": lambda: pages.command_block("classify", "30", "-89.48", "17.32", "-62.73", "122", "80.72", "30"),
 }
 
 

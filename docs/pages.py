@@ -11,9 +11,21 @@ import argparse
 import re
 import sys
 from collections.abc import Callable
+from contextlib import redirect_stdout
+from io import StringIO
 from pathlib import Path
 
-__all__ = ["main", "render", "stale"]
+__all__ = ["command_block", "main", "render", "stale"]
+
+
+def command_block(*argv: str) -> str:
+    """A ```text block: ``$ yumi-pin ARGV`` and what the command prints, run in this process."""
+    from yumi_pin.cli import main as cli
+
+    out = StringIO()
+    with redirect_stdout(out):
+        cli(list(argv))
+    return "```text\n$ yumi-pin " + " ".join(argv) + "\n" + out.getvalue().rstrip() + "\n```"
 
 
 def render(path: Path, blocks: dict[str, Callable[[], str]]) -> str:

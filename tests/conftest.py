@@ -57,7 +57,9 @@ def ik_solutions() -> list[tuple[np.ndarray, bool]]:
 
 @pytest.fixture(scope="session")
 def chromium() -> str:
-    """Chromium's path; skips without it, unless YUMI_PIN_REQUIRE_BROWSER is set (CI), then fails."""
+    """Chromium's path; skips without it, unless YUMI_PIN_REQUIRE_BROWSER is set (CI), then fails.
+    Skips too without the viz extra (meshcat), which the browser tests draw with."""
+    pytest.importorskip("meshcat", reason="the viz extra: pip install 'yumi-pin[viz]'")
     from yumi_pin.viz import find_chromium
 
     exe = find_chromium()
@@ -96,3 +98,26 @@ def option_lists(table, junk, max_clauses: int = 4):
         junk.map(lambda v: [v]),
     )
     return st.lists(clause, max_size=max_clauses).map(lambda cs: [t for c in cs for t in c])
+
+
+def _skipped(config) -> list:
+    if not os.environ.get("YUMI_PIN_NO_SKIPS"):
+        return []
+    reporter = config.pluginmanager.get_plugin("terminalreporter")
+    return reporter.stats.get("skipped", []) if reporter is not None else []
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """With YUMI_PIN_NO_SKIPS set (``.ci/run``, where every extra and Chromium are installed), a
+    skipped test fails the run: nothing may skip for want of a tool there."""
+    if exitstatus == 0 and _skipped(session.config):
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    skipped = _skipped(config)
+    if skipped:
+        names = ", ".join(sorted({r.nodeid for r in skipped})[:5])
+        terminalreporter.write_line(
+            f"YUMI_PIN_NO_SKIPS is set and {len(skipped)} test(s) skipped: {names}", red=True
+        )

@@ -92,6 +92,11 @@ def test_batch_page_and_readme_match_the_code_and_the_benchmark():
     assert _page_module("batch_page").stale() == []
 
 
+def test_joint_order_section_of_the_readme_matches_the_code():
+    # the seed/ABB table comes from the arm, the --abb example from running the command
+    assert _page_module("joint_order_page").stale() == []
+
+
 def test_readme_python_example_runs(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # the examples write files
     text = (REPO / "README.md").read_text(encoding="utf-8")

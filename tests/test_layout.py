@@ -24,7 +24,7 @@ LAYERS = [
     {"batch"},
     {"atlas"},
     {"seed"},
-    {"viz"},
+    {"viz", "loaders"},
     {"cli"},
 ]
 #: The analysis: it must not know which arm it analyses.

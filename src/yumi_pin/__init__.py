@@ -28,6 +28,7 @@ from yumi_pin.errors import (
     AlgorithmicSingularityError,
     ArmAngleError,
     ArmMismatchError,
+    MissingExtraError,
     RepresentationSingularityError,
     UnknownFrameError,
 )
@@ -71,7 +72,11 @@ from yumi_pin.kinematics import (
     singular_value_ratio,
     singular_values,
 )
-from yumi_pin.kinematics.joints import as_joint_vector, dh_frames, within_limits
+from yumi_pin.kinematics.collision import self_collision
+from yumi_pin.kinematics.joints import AbbJoints, as_joint_vector, dh_frames, from_abb, to_abb, within_limits
+from yumi_pin.kinematics.model import SRDF_PATH
+from yumi_pin.kinematics.srdf import srdf_string, write_srdf
+from yumi_pin.loaders import load_robot
 from yumi_pin.redundancy import (
     ArmAngleGeometry,
     arm_angle,
@@ -107,11 +112,13 @@ from yumi_pin.vocabulary import AlgorithmicName, Convention, Reference, Relation
 __all__ = [
     "ALGORITHMIC_TOL",
     "IIWA",
+    "SRDF_PATH",
     "TOL",
     "TOL_DEG",
     "UNLISTED_SINGULAR_DEG",
     "URDF_PATH",
     "YUMI",
+    "AbbJoints",
     "AlgorithmicName",
     "AlgorithmicSingularities",
     "AlgorithmicSingularityError",
@@ -136,6 +143,7 @@ __all__ = [
     "Line",
     "LineRelation",
     "LowestRank",
+    "MissingExtraError",
     "PaperExample",
     "PathReport",
     "Plane",
@@ -174,6 +182,7 @@ __all__ = [
     "format_robtarget",
     "frame_placement",
     "frames",
+    "from_abb",
     "ik",
     "jacobian",
     "jacobian_minor",
@@ -182,6 +191,7 @@ __all__ = [
     "kinematic_limitation",
     "load_model",
     "load_models",
+    "load_robot",
     "lost_motion",
     "lowest_rank",
     "matrix_to_rpy",
@@ -195,12 +205,16 @@ __all__ = [
     "representation_measure",
     "screen",
     "seed_screws",
+    "self_collision",
     "self_motion",
     "singular_value_ratio",
     "singular_values",
+    "srdf_string",
     "tables",
+    "to_abb",
     "urdf_string",
     "within_limits",
+    "write_srdf",
     "write_urdf",
 ]
 

@@ -1,4 +1,5 @@
-"""The package's exceptions. Each is a ``ValueError``, so code that caught ``ValueError`` still does."""
+"""The package's exceptions. Each is a ``ValueError``, so code that caught ``ValueError`` still does,
+except :class:`MissingExtraError`, an ``ImportError``."""
 
 from __future__ import annotations
 
@@ -6,14 +7,36 @@ __all__ = [
     "AlgorithmicSingularityError",
     "ArmAngleError",
     "ArmMismatchError",
+    "MissingExtraError",
     "RepresentationSingularityError",
     "UnknownFrameError",
     "YumiPinError",
+    "require",
 ]
 
 
 class YumiPinError(ValueError):
     """Base of yumi-pin's errors."""
+
+
+class MissingExtraError(ImportError):
+    """An optional tool is not installed; the message is one line naming the extra that installs
+    it (``pip install 'yumi-pin[mujoco]'``)."""
+
+    def __init__(self, what: str, module: str, extra: str) -> None:
+        super().__init__(f"{what} needs {module}, not installed here: pip install 'yumi-pin[{extra}]'")
+        self.name = module  # ImportError's: the missing module (a distribution name for Pillow)
+        self.extra = extra
+
+
+def require(module: str, extra: str, what: str):
+    """``import module`` for ``what``, or :class:`MissingExtraError` naming ``extra``."""
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise MissingExtraError(what, module, extra) from None
 
 
 class UnknownFrameError(YumiPinError):

@@ -235,3 +235,22 @@ def test_from_dh_refuses_what_urdf_cannot_hold():
         Arm.from_dh("x", ["1234", *rows[1:]], -1, 1)
     with pytest.raises(ValueError, match="at least one DH row"):
         Arm.from_dh("x", [], -1, 1)
+
+
+def test_vendor_order_is_the_permutation_of_the_vendor_axis_numbers():
+    # YuMi: ABB axes 1..7 are seed joints 1, 2, 4, 5, 6, 7, 3
+    assert YUMI.vendor_order == (0, 1, 3, 4, 5, 6, 2)
+    assert [YUMI.joints[i].vendor_axis for i in YUMI.vendor_order] == list(range(1, 8))
+    assert {YUMI.joints[i].number: k for k, i in enumerate(YUMI.vendor_order, start=1)} == YUMI.to_vendor_axis
+    assert yumi_pin.IIWA.vendor_order == tuple(range(7))  # numbered like its vendor: the identity
+    shuffled = Arm.from_dh("x", SRS_ROWS, -1, 1, vendor_axes=[7, 6, 5, 4, 3, 2, 1])
+    assert shuffled.vendor_order == (6, 5, 4, 3, 2, 1, 0)
+    q = np.arange(7.0)
+    assert q[list(shuffled.vendor_order)].tolist() == [6, 5, 4, 3, 2, 1, 0]
+    gap = Arm.from_dh("x", SRS_ROWS, -1, 1, vendor_axes=[1, 2, 3, 4, 5, 6, 9])  # unique, not 1..7
+    with pytest.raises(ValueError, match=r"'x' has no vendor axis order: .*6, 9\], not 1\.\.7"):
+        gap.vendor_order  # noqa: B018
+    first = dataclasses.replace(YUMI.joints[0], vendor_axis=None)  # a joint the vendor does not number
+    unnumbered = dataclasses.replace(YUMI, joints=(first, *YUMI.joints[1:]))
+    with pytest.raises(ValueError, match="no vendor axis order"):
+        unnumbered.vendor_order  # noqa: B018

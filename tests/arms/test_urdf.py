@@ -21,9 +21,7 @@ BASE_LINK, TOOL_LINK, WCP_LINK = YUMI.base_link, YUMI.tool_link, YUMI.wcp_link
 
 @pytest.fixture(scope="module")
 def mj() -> tuple[mujoco.MjModel, mujoco.MjData]:
-    spec = mujoco.MjSpec.from_file(str(URDF_PATH))
-    spec.compiler.fusestatic = False  # keep tool0 and wcp as bodies
-    model = spec.compile()
+    model = mujoco.MjModel.from_xml_path(URDF_PATH)  # a str; the URDF's hints keep tool0 and wcp
     return model, mujoco.MjData(model)
 
 
@@ -34,7 +32,8 @@ def ydf() -> yourdfpy.URDF:
 
 def test_committed_file_is_what_the_generator_writes(tmp_path):
     assert COMMITTED.read_text(encoding="utf-8") == urdf_string()
-    assert URDF_PATH.read_text(encoding="utf-8") == urdf_string()
+    assert isinstance(URDF_PATH, str)
+    assert Path(URDF_PATH).read_text(encoding="utf-8") == urdf_string()
     written = write_urdf(tmp_path / "sub" / "arm.urdf")
     assert written.read_text(encoding="utf-8") == urdf_string()
 
@@ -59,7 +58,7 @@ def test_pinocchio_loads_model_and_geometry():
     model, collision, visual = pin.buildModelsFromUrdf(str(URDF_PATH))
     assert model.nq == 7 and model.nv == 7
     assert [model.names[i] for i in range(1, model.njoints)] == list(JOINT_NAMES)
-    assert collision.ngeoms == visual.ngeoms > 7
+    assert visual.ngeoms > collision.ngeoms > 0  # the housings are drawn, not checked
     np.testing.assert_allclose(model.lowerPositionLimit, [j.lower for j in JOINTS])
     np.testing.assert_allclose(model.upperPositionLimit, [j.upper for j in JOINTS])
     np.testing.assert_allclose(model.velocityLimit, [j.velocity for j in JOINTS])
@@ -92,8 +91,43 @@ def test_mujoco_imports_it(mj):
     np.testing.assert_allclose(model.jnt_range, [[j.lower, j.upper] for j in JOINTS], atol=1e-12)
     moving = [model.body(name).id for name in LINK_NAMES]
     assert np.all(model.body_mass[moving] > 0)
-    # the default import (static bodies fused) works too
-    assert mujoco.MjModel.from_xml_path(str(URDF_PATH)).njnt == 7
+    # the URDF's compiler hints: tool0 and wcp stay bodies, the visual shapes have no contacts
+    assert {TOOL_LINK, WCP_LINK} <= {model.body(i).name for i in range(model.nbody)}
+    visual = [i for i in range(model.ngeom) if "_visual_" in model.geom(i).name]
+    assert visual and not model.geom_contype[visual].any() and not model.geom_conaffinity[visual].any()
+
+
+def test_the_wcp_is_on_the_chain_so_tool0_is_the_only_leaf():
+    root = ET.fromstring(urdf_string())
+    parents = {el.find("parent").get("link") for el in root.iter("joint")}
+    leaves = [el.get("name") for el in root.iter("link") if el.get("name") not in parents]
+    assert leaves == [TOOL_LINK]
+    joint7 = next(el for el in root.iter("joint") if el.get("name") == JOINT_NAMES[6])
+    assert joint7.find("parent").get("link") == WCP_LINK
+
+
+def test_fk_is_that_of_the_urdf_with_the_wcp_as_a_leaf(random_poses):
+    """Moving the WCP onto the chain changed no frame beyond the last bit: the composed placement
+    of joint 7 (wcp_fixed then joint 7) rounds differently from the one origin it replaced, since
+    every URDF reader turns rpy = pi/2 into cos(pi/2) = 6e-17, not 0."""
+    leaf = ET.fromstring(urdf_string())
+    joints = {el.get("name"): el for el in leaf.iter("joint")}
+    joint7, wcp = joints[JOINT_NAMES[6]], joints["wcp_fixed"]
+    joint7.find("parent").set("link", LINK_NAMES[5])  # as before 0.6: the WCP a leaf off link_6
+    tail = YUMI.joint_origins[6]
+    joint7.find("origin").set("xyz", " ".join(repr(float(v)) for v in tail[:3, 3]))
+    joint7.find("origin").set("rpy", " ".join(repr(float(v)) for v in pin.rpy.matrixToRpy(tail[:3, :3])))
+    assert wcp.find("parent").get("link") == LINK_NAMES[5]
+    old = pin.buildModelFromXML(ET.tostring(leaf, encoding="unicode"))
+    new = pin.buildModelFromUrdf(URDF_PATH)
+    old_data, new_data = old.createData(), new.createData()
+    for q in random_poses(200, full_circle=True):
+        pin.framesForwardKinematics(old, old_data, q)
+        pin.framesForwardKinematics(new, new_data, q)
+        for name in (TOOL_LINK, WCP_LINK):
+            a = old_data.oMf[old.getFrameId(name)].homogeneous
+            b = new_data.oMf[new.getFrameId(name)].homogeneous
+            np.testing.assert_allclose(b, a, rtol=0, atol=4.5e-16)
 
 
 def _mujoco_pose(mj, q, body: str) -> np.ndarray:

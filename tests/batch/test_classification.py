@@ -106,6 +106,8 @@ def test_records_and_interface(batch):
     r = batch.record(0)
     assert r["cases"] == ["A1a"] and r["singular"] and r["listed"] is True and r["circuits"][0] == [1, 3]
     assert len(list(batch.records())) == len(batch)
+    regular = int(np.flatnonzero(~batch.singular)[0])
+    assert batch.record(regular)["listed"] is None  # no claim about a regular pose, not "unlisted"
     with pytest.raises(ValueError, match="read-only"):
         batch.rank[0] = 3
     single = classify_batch(paper_examples()[0].q)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 import shutil
 import subprocess
@@ -22,6 +24,7 @@ from yumi_pin import (
     urdf_string,
 )
 from yumi_pin.cli import main
+from yumi_pin.seed import UNLISTED_SINGULAR_DEG
 
 
 def run(capsys, *argv: str) -> tuple[int, str, str]:
@@ -39,7 +42,8 @@ def test_fk_json_in_degrees(capsys):
     np.testing.assert_allclose(report["position_mm"], pose[:3, 3] * 1000)
     np.testing.assert_allclose(report["position_mm"], [32.02, 91.43, 763.94], atol=0.005)
     np.testing.assert_allclose(report["rpy_deg"], [157.59, 43.43, 170.70], atol=0.005)
-    np.testing.assert_allclose(report["matrix"], pose)
+    np.testing.assert_allclose(report["matrix_m"], pose)  # the 4x4 pose in metres, as fk returns it
+    assert "matrix" not in report  # one unit per field: no key without one
     w, x, y, z = report["quaternion_wxyz"]
     assert w >= 0 and np.isclose(w * w + x * x + y * y + z * z, 1)
     assert report["within_limits"] is True
@@ -241,6 +245,23 @@ def test_classify_one_pose(capsys):
     assert code == 0 and "regular (rank 6)" in out
 
 
+def test_listed_is_a_claim_about_singular_poses_only(capsys, tmp_path):
+    # a regular pose is neither listed nor unlisted: null, not false (which reads as "unlisted")
+    fig4 = ["30", "-89.48", "17.32", "-62.73", "122", "80.72", "30"]
+    _, out, _ = run(capsys, "classify", *fig4, "--json")
+    report = json.loads(out)
+    assert report["singular"] is False and report["listed"] is None
+    unlisted = UNLISTED_SINGULAR_DEG["generic"]
+    _, out, _ = run(capsys, "classify", *map(repr, unlisted), "--json")
+    assert json.loads(out)["singular"] is True and json.loads(out)["listed"] is False
+    path = tmp_path / "two.csv"
+    path.write_text("q1,q2,q3,q4,q5,q6,q7\n" + ",".join(fig4) + "\n" + ",".join(map(repr, unlisted)) + "\n")
+    _, out, _ = run(capsys, "classify", "--file", str(path), "--json")
+    assert [r["listed"] for r in json.loads(out)] == [None, False]
+    _, out, _ = run(capsys, "classify", "--file", str(path), "--format", "csv")
+    assert [row["listed"] for row in csv.DictReader(io.StringIO(out))] == ["", "false"]
+
+
 def test_classify_csv_and_npy_files(capsys, tmp_path):
     poses = [ex.q_deg for ex in paper_examples()]
     csv_path = tmp_path / "poses.csv"
@@ -265,7 +286,8 @@ def test_classify_csv_and_npy_files(capsys, tmp_path):
     [
         ("q1,q2,q3,q4,q5,q6,q7\n1,2,3,4,5,6,7\n1,2,x,4,5,6,7\n", "line 3: q3: 'x' is not a number"),
         ("q1,q2,q3,q4,q5,q6,q7\n1,2,3,4,5,6\n", "line 2: 6 values, but the header has 7 columns"),
-        ("a,b,c\n1,2,3\n", "line 1: the header must name q1..q7; missing q1"),
+        ("a,b,c\n1,2,3\n", "line 1: the header must name q1..q7 (the seed's order) or rax_1..rax_6, eax_a"),
+        ("q1,q2,q3\n1,2,3\n", "line 1: the header must name q1..q7; missing q4, q5, q6, q7"),
         ("", "empty"),
         ("q1,q2,q3,q4,q5,q6,q7\n", "no poses after the header"),
         ("q1,q2,q3,q4,q5,q6,q7\n1,2,3,nan,5,6,7\n", "line 2: a pose must be 7 finite numbers"),
@@ -370,9 +392,17 @@ def test_show_and_gallery_mistakes_are_one_line_and_exit_2(capsys, argv, message
 
 
 def test_gallery_command(capsys, tmp_path):
-    code, out, _ = run(capsys, "gallery", "--out", str(tmp_path / "g"), "--only", "fig2a", "FIG4")
-    assert code == 0 and "2 figure pages and an index" in out
+    argv = ["gallery", "--out", str(tmp_path / "g"), "--only", "fig2a", "FIG4", "--no-thumbnails"]
+    code, out, _ = run(capsys, *argv)
+    assert code == 0 and "2 figure pages and an index" in out and "Chromium" not in out
     assert sorted(p.name for p in (tmp_path / "g").iterdir()) == ["fig2a.html", "fig4.html", "index.html"]
+
+
+def test_gallery_pictures_its_pages_by_default(chromium, capsys, tmp_path):
+    code, out, _ = run(capsys, "gallery", "--out", str(tmp_path), "--only", "fig2b")
+    assert code == 0 and str(tmp_path / "thumbs" / "fig2b.png") in out
+    assert (tmp_path / "thumbs" / "fig2b.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert '<img src="thumbs/fig2b.png"' in (tmp_path / "index.html").read_text(encoding="utf-8")
 
 
 def test_show_serves_the_scene_until_interrupted(tmp_path):
@@ -425,7 +455,7 @@ def test_show_fig4_takes_either_convention_and_a_negative_reference_vector(capsy
 
 
 def test_gallery_only_writes_each_figure_once(capsys, tmp_path):
-    code, out, _ = run(capsys, "gallery", "--out", str(tmp_path), "--only", "fig3", "FIG3")
+    code, out, _ = run(capsys, "gallery", "--out", str(tmp_path), "--only", "fig3", "FIG3", "--no-thumbnails")
     assert code == 0 and "1 figure page and an index" in out
     assert (tmp_path / "index.html").read_text(encoding="utf-8").count('href="fig3.html"') == 1
 

@@ -583,6 +583,7 @@ POSE_OPTIONS = {
     "--json": (0, NONE),
     "--convention": (1, st.sampled_from(["abb", "seed"])),
     "--reference": (1, st.sampled_from(["z", "y", "axis1", "1,0,0", "0,0.6,0.8", "-1,2,3", "1e300,1,0"])),
+    "--abb": (0, NONE),
 }
 # Prefixes, before or after the random part (later options win): none; a pose out of reach within
 # the limits, either side; a reachable pose without the limits, last, so its pose and arm angle
@@ -640,6 +641,7 @@ ESCAPE_OPTIONS = {
     "--reference": (1, st.sampled_from(["z", "y", "axis1", "1,0,0", "0,0.6,0.8"])),
     "--json": (0, NONE),
     "--rapid": (0, NONE),
+    "--abb": (0, NONE),
     "--arm": (1, st.sampled_from(["yumi", "iiwa", "kuka"])),
     "--urdf": (1, st.sampled_from(["missing.urdf", ""])),
 }

@@ -29,7 +29,7 @@ def test_load_model_has_dh_frames():
         assert model.existFrame(name)
     assert load_model() is not model  # a fresh model every call
     model, collision, visual = load_models()
-    assert collision.ngeoms > 0 and visual.ngeoms == collision.ngeoms
+    assert visual.ngeoms > collision.ngeoms > 0  # the housings are drawn, not checked
 
 
 def test_fk_and_frames_equal_the_dh_product(random_poses):

@@ -56,7 +56,9 @@ def test_the_30_degree_entries_are_arbitrary(ex, rng):
 
 def test_fig4_is_not_singular():
     result = classify(paper_example("Fig4").q)
-    assert not result.singular and result.rank == 6 and result.cases == () and not result.listed
+    assert not result.singular and result.rank == 6 and result.cases == ()
+    # a regular pose makes no claim about the catalogue: not listed: false, which reads as unlisted
+    assert result.listed is None and result.to_dict()["listed"] is None
     assert result.distance_deg > 5  # several degrees from any singular pose
     assert result.lost_motion == ()
 

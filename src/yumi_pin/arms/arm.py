@@ -58,7 +58,10 @@ class Arm:
     - ``urdf_base_pose``, ``urdf_tip_pose``: for an arm imported by :meth:`from_urdf`, the
       placement of F0 in the source URDF's base link and of the source URDF's tip link in F_n, 4x4
       homogeneous matrices (metres) as tuples of 4 rows of 4 floats; None means identity (and is
-      what every other arm has). :meth:`urdf_tip_in_base` applies them.
+      what every other arm has). :meth:`urdf_tip_in_base` applies them;
+    - ``reference_posture``: a regular pose within the limits (rad, chain order), the SRDF's
+      ``reference`` group state and a loader's ``q0``, or None;
+    - ``srdf_file``: the committed SRDF's name under ``urdf/``, or None.
     """
 
     name: str
@@ -81,6 +84,8 @@ class Arm:
     effort: float = EFFORT_PLACEHOLDER
     urdf_base_pose: tuple[tuple[float, ...], ...] | None = None
     urdf_tip_pose: tuple[tuple[float, ...], ...] | None = None
+    reference_posture: tuple[float, ...] | None = None
+    srdf_file: str | None = None
 
     def __post_init__(self) -> None:
         problems = checks.problems(self)
@@ -126,6 +131,25 @@ class Arm:
     def from_vendor_axis(self) -> dict[int, int]:
         """The vendor's axis number -> joint number."""
         return {j.vendor_axis: j.number for j in self.joints}
+
+    @cached_property
+    def vendor_order(self) -> tuple[int, ...]:
+        """The joints in the vendor's axis order, as 0-based indices into a chain-order ``q``:
+        ``q[..., list(arm.vendor_order)]`` is ``q`` in the vendor's order, axis 1 first (YuMi:
+        ``(0, 1, 3, 4, 5, 6, 2)``, seed joint 3 last as ABB axis 7; an arm numbered like its
+        vendor: ``(0, 1, ..., n - 1)``). The inverse permutation is ``vendor_axis - 1`` per joint.
+
+        Raises ``ValueError`` unless the vendor axis numbers are exactly 1..n (an arm whose joints
+        carry no usable vendor numbering has no vendor order).
+        """
+        axes = [j.vendor_axis for j in self.joints]
+        whole = all(isinstance(a, int | np.integer) and not isinstance(a, bool) for a in axes)
+        if not whole or sorted(axes) != list(range(1, self.nq + 1)):
+            raise ValueError(
+                f"the arm {self.name!r} has no vendor axis order: its vendor axis numbers are "
+                f"{axes}, not 1..{self.nq} in some order"
+            )
+        return tuple(sorted(range(self.nq), key=lambda i: axes[i]))
 
     def joint_vector(self, q: ArrayLike) -> np.ndarray:
         """``q`` as a float array of :attr:`nq` finite joint values; ``ValueError`` otherwise."""

@@ -76,6 +76,14 @@ def problems(arm) -> list[str]:  # an Arm (arm.py imports this module)
             for case in arm.cases:
                 if any(not 1 <= k <= n for c in case.circuits for k in c):
                     problems.append(f"case {case.name}: a circuit names a joint outside 1..{n}")
+    posture = arm.reference_posture
+    if posture is not None and not (
+        isinstance(posture, tuple)
+        and len(posture) == len(arm.joints)
+        and all(isinstance(v, int | float) and math.isfinite(v) for v in posture)
+        and all(j.lower <= v <= j.upper for j, v in zip(arm.joints, posture, strict=False))
+    ):
+        problems.append(f"reference_posture must be {n} finite joint values (rad) within the limits")
     return problems
 
 

@@ -3,18 +3,24 @@
 Structure (ROS-Industrial style; the names are YuMi's, from ``yumi_pin.YUMI``)::
 
     base_link (F0) -j1_abb1-> link_1 -j2_abb2-> link_2 -j3_abb7-> link_3 -j4_abb3-> link_4
-        -j5_abb4-> link_5 -j6_abb5-> link_6 -j7_abb6-> link_7 -fixed-> tool0 (F7)
-    link_6 -fixed-> wcp (F6: its origin is the wrist centre point; only for an arm with a WCP)
+        -j5_abb4-> link_5 -j6_abb5-> link_6 -fixed-> wcp (F6) -j7_abb6-> link_7 -fixed-> tool0 (F7)
 
 For YuMi, joint ``j<i>_abb<k>`` is the seed's joint i, ABB's axis k. The frame of ``link_i`` has its z axis
 on joint axis i and its origin at the foot of the common normal with axis i+1 (for link_7: at the
 flange); in DH terms it is ``F_{i-1} Tz(d_i) Rz(theta_i)``, so the DH frame is
-``F_i = link_i Tx(a_i) Rx(alpha_i)``.
+``F_i = link_i Tx(a_i) Rx(alpha_i)``. The ``wcp`` link (the WCP frame, for an arm with one) sits on
+the chain rather than hanging off it, so ``tool0`` is the one leaf: tools that take the leaf links
+for end effectors (roboticstoolbox) find only it. The forward kinematics is that of the URDF with
+the WCP as a leaf to the last bit or two (tested), since a URDF reader's cos(pi/2) is 6e-17, not 0.
 
-Visual and collision geometry are primitives: a cylinder on every joint axis and bars along the
-common normals (the offsets a, b, c) and along the upper arm, forearm and wrist. Inertials are
-those of the same primitives, solid, at the density of aluminium: plausible values that physics
-tools accept, not identified parameters of the real arm.
+Visual geometry is primitives: a cylinder on every joint axis and bars along the common normals
+(the offsets a, b, c) and along the upper arm, forearm and wrist. The collision shapes are the
+bars cut back by :data:`_JOINT_CLEARANCE` at every joint, the base column and the flange plate
+(no housings): so two links meet only where the arm folds onto itself, not where the chain turns
+at a joint (sampled over the limits by the tests). Inertials are those of the visual primitives,
+solid, at the density of aluminium: plausible values that physics tools accept, not identified
+parameters of the real arm. A ``<mujoco>`` element carries MuJoCo's compiler hints (keep the fixed
+frames as bodies, keep the visual shapes); other URDF readers ignore it.
 """
 
 from __future__ import annotations
@@ -28,7 +34,7 @@ import numpy as np
 import pinocchio as pin
 
 from yumi_pin.arms.arm import Arm
-from yumi_pin.arms.dh import dh_tail, exact_cos_sin
+from yumi_pin.arms.dh import dh_head, dh_tail, exact_cos_sin
 from yumi_pin.arms.registry import resolve
 
 __all__ = ["urdf_string", "write_urdf"]
@@ -41,6 +47,9 @@ _ARM_RADIUS = 0.013  # bars longer than _LONG_BAR (upper arm, forearm)
 _PEDESTAL_RADIUS = 0.04
 _LONG_BAR = 0.1
 _SHORTEST_BAR = 1e-6  # shorter offsets are not drawn (a 1 um bar has no direction worth the name)
+# Collision shapes stop this far (m) short of every joint: the housings are drawn but not checked,
+# and what is checked cannot meet at a joint within the limits (tested over random poses).
+_JOINT_CLEARANCE = 0.05
 _FLANGE_RADIUS = 0.02
 _FLANGE_THICKNESS = 0.008
 _DENSITY = 2700.0  # kg/m^3, aluminium
@@ -87,8 +96,24 @@ def _tuple(v: np.ndarray) -> tuple[float, float, float]:
     return (float(v[0]), float(v[1]), float(v[2]))
 
 
-def _link_shapes(arm: Arm) -> dict[str, list[_Cylinder]]:
-    """Primitive shapes of every moving or base link, in that link's frame."""
+def _trimmed(bar: _Cylinder, start: float, end: float) -> list[_Cylinder]:
+    """``bar`` shortened by ``start`` at its start and ``end`` at its end (m); nothing if too short."""
+    length = bar.length - start - end
+    if length <= _SHORTEST_BAR:
+        return []
+    u = np.array(bar.axis)
+    centre = np.array(bar.centre) + u * (start - end) / 2
+    return [_Cylinder(bar.radius, length, _tuple(centre), bar.axis, bar.material)]
+
+
+def _link_shapes(arm: Arm) -> tuple[dict[str, list[_Cylinder]], dict[str, list[_Cylinder]]]:
+    """Primitive shapes of every moving or base link, in that link's frame: (visual, collision).
+
+    The collision shapes are the visual ones with every bar cut back by :data:`_JOINT_CLEARANCE`
+    where it meets a joint housing, so that the shapes of links that are not neighbours on the chain
+    do not overlap where the chain folds on itself at a joint (as the forearm bar and the wrist's
+    housing did): what is left collides only where the links themselves would.
+    """
     rows, links = arm.dh, arm.link_names
     # the body of the robot: a column from the base frame up to the shoulder housing on axis 1
     column = rows[0].d - _HOUSING_LENGTH / 2
@@ -97,6 +122,14 @@ def _link_shapes(arm: Arm) -> dict[str, list[_Cylinder]]:
         shapes[arm.base_link].append(
             _Cylinder(_PEDESTAL_RADIUS, column, (0.0, 0.0, column / 2), _Z, "yumi_grey")
         )
+    # the column's top is _HOUSING_LENGTH / 2 below the shoulder; its collision shape stops short of it
+    collision = {
+        arm.base_link: [
+            cut
+            for shape in shapes[arm.base_link]
+            for cut in _trimmed(shape, 0.0, _JOINT_CLEARANCE - _HOUSING_LENGTH / 2)
+        ]
+    }
     for i, row in enumerate(rows):
         name = links[i]
         if i == len(rows) - 1:
@@ -109,17 +142,27 @@ def _link_shapes(arm: Arm) -> dict[str, list[_Cylinder]]:
                 "flange_yellow",
             )
             shapes[name] = [plate]
+            collision[name] = [plate]
             continue
         parts = [_Cylinder(_HOUSING_RADIUS, _HOUSING_LENGTH, (0.0, 0.0, 0.0), _Z, "joint_dark")]
+        cut: list[_Cylinder] = []  # no housing: see _JOINT_CLEARANCE
         corner = np.array([row.a, 0.0, 0.0])
-        if abs(row.a) > _SHORTEST_BAR:
-            parts.append(_bar(np.zeros(3), corner))
         next_d = rows[i + 1].d
-        if abs(next_d) > _SHORTEST_BAR:
+        has_offset, has_reach = abs(row.a) > _SHORTEST_BAR, abs(next_d) > _SHORTEST_BAR
+        if has_offset:
+            bar = _bar(np.zeros(3), corner)
+            parts.append(bar)
+            # its end meets the next joint's housing when no bar continues from the corner
+            cut += _trimmed(bar, _JOINT_CLEARANCE, 0.0 if has_reach else _JOINT_CLEARANCE)
+        if has_reach:
             ca, sa = exact_cos_sin(row.alpha)
-            parts.append(_bar(corner, next_d * np.array([0.0, -sa, ca])))
+            bar = _bar(corner, next_d * np.array([0.0, -sa, ca]))
+            parts.append(bar)
+            # from the corner, the joint is |a| away already
+            cut += _trimmed(bar, max(0.0, _JOINT_CLEARANCE - abs(row.a)), _JOINT_CLEARANCE)
         shapes[name] = parts
-    return shapes
+        collision[name] = cut
+    return shapes, collision
 
 
 def _fmt(x: float, digits: int | None = None) -> str:
@@ -148,8 +191,11 @@ def _placement(parent: ET.Element, pose: np.ndarray) -> None:
     _origin(parent, pose[:3, 3], _rpy(pose[:3, :3]))
 
 
-def _add_link(robot: ET.Element, name: str, shapes: list[_Cylinder]) -> None:
+def _add_link(
+    robot: ET.Element, name: str, shapes: list[_Cylinder], collision: list[_Cylinder] | None = None
+) -> None:
     link = ET.SubElement(robot, "link", name=name)
+    collision = shapes if collision is None else collision
     if not shapes:
         return
     masses = np.array([s.mass() for s in shapes])
@@ -165,8 +211,8 @@ def _add_link(robot: ET.Element, name: str, shapes: list[_Cylinder]) -> None:
     ET.SubElement(inertial, "mass", value=_fmt(mass, 10))
     entries = {"ixx": (0, 0), "ixy": (0, 1), "ixz": (0, 2), "iyy": (1, 1), "iyz": (1, 2), "izz": (2, 2)}
     ET.SubElement(inertial, "inertia", {key: _fmt(inertia[ij], 10) for key, ij in entries.items()})
-    for tag in ("visual", "collision"):
-        for k, s in enumerate(shapes):
+    for tag, drawn in (("visual", shapes), ("collision", collision)):
+        for k, s in enumerate(drawn):
             el = ET.SubElement(link, tag, name=f"{name}_{tag}_{k}")
             _origin(el, s.centre, s.rpy())
             geometry = ET.SubElement(el, "geometry")
@@ -189,17 +235,28 @@ def urdf_string(arm: Arm | str | None = None) -> str:
     arm = resolve(arm)
     robot = ET.Element("robot", name=arm.urdf_name or arm.name)
     robot.append(ET.Comment(arm.urdf_comment))
+    # MuJoCo's URDF compiler: keep the fixed frames (tool0, wcp) as bodies and the visual shapes
+    # (they do not collide there: MuJoCo gives visual shapes no contacts). Other URDF readers ignore it.
+    mujoco = ET.SubElement(robot, "mujoco")
+    ET.SubElement(mujoco, "compiler", fusestatic="false", discardvisual="false")
     for name, rgba in _MATERIALS.items():
         material = ET.SubElement(robot, "material", name=name)
         ET.SubElement(material, "color", rgba=_vec(rgba))
 
-    shapes = _link_shapes(arm)
+    shapes, collision = _link_shapes(arm)
     links = arm.link_names
-    _add_link(robot, arm.base_link, shapes[arm.base_link])
-    parents = (arm.base_link, *links[:-1])
+    _add_link(robot, arm.base_link, shapes[arm.base_link], collision[arm.base_link])
+    parents = [arm.base_link, *links[:-1]]
+    origins = list(arm.joint_origins)
+    # The WCP frame sits on the chain, between link_k and joint k+1, not as a leaf: tools that take
+    # the leaf links for end effectors (roboticstoolbox) then find only tool0.
+    on_chain = arm.wcp is not None and arm.wcp < arm.nq
+    if on_chain:
+        parents[arm.wcp] = "wcp"
+        origins[arm.wcp] = dh_head(arm.dh[arm.wcp])
     for i, (joint, parent, child) in enumerate(zip(arm.joints, parents, links, strict=True)):
-        _add_link(robot, child, shapes[child])
-        el = _joint(robot, joint.name, "revolute", parent, child, arm.joint_origins[i])
+        _add_link(robot, child, shapes[child], collision[child])
+        el = _joint(robot, joint.name, "revolute", parent, child, origins[i])
         ET.SubElement(el, "axis", xyz="0 0 1")
         ET.SubElement(
             el,
@@ -209,10 +266,13 @@ def urdf_string(arm: Arm | str | None = None) -> str:
             velocity=_fmt(joint.velocity),
             effort=_fmt(arm.effort),
         )
+        if on_chain and child == links[arm.wcp - 1]:
+            _add_link(robot, "wcp", [])
+            _joint(robot, "wcp_fixed", "fixed", child, "wcp", dh_tail(arm.dh[arm.wcp - 1]))
 
-    if arm.wcp is not None:
+    if arm.wcp is not None and not on_chain:
         _add_link(robot, "wcp", [])
-        _joint(robot, "wcp_fixed", "fixed", links[arm.wcp - 1], "wcp", dh_tail(arm.dh[arm.wcp - 1]))
+        _joint(robot, "wcp_fixed", "fixed", links[-1], "wcp", dh_tail(arm.dh[-1]))
     _add_link(robot, arm.tool_link, [])
     _joint(robot, f"{arm.tool_link}_fixed", "fixed", links[-1], arm.tool_link, dh_tail(arm.dh[-1]))
 

@@ -54,8 +54,9 @@ class BatchClassification:
 
     - ``q`` (N, n): the poses (rad); ``flagged`` (N,): screening's decision (the full analysis ran);
     - ``rank`` (N,): rank of J at the pose classified, 6 where regular;
-    - ``singular`` (N,), ``listed`` (N,): as :class:`yumi_pin.Classification` (``listed`` False
-      for a regular pose and for an arm without a catalogue: see ``has_catalogue``);
+    - ``singular`` (N,), ``listed`` (N,): as :class:`yumi_pin.Classification`, as booleans
+      (``listed`` is False where the Classification's is None: a regular pose, or an arm without a
+      catalogue, see ``has_catalogue``; :meth:`record` gives None there);
     - ``cases`` (N,) uint64: bit i set when ``case_names[i]`` holds (:meth:`case_labels`);
     - ``circuits`` (N, K) uint16: each circuit as a bit mask of joints (bit j-1 for joint j), in
       ``classify``'s order, 0 after the last (:meth:`circuit_sets`);
@@ -134,7 +135,7 @@ class BatchClassification:
             "rank": int(self.rank[i]),
             "singular": bool(self.singular[i]),
             "cases": list(self.case_labels(i)),
-            "listed": bool(self.listed[i]) if self.has_catalogue else None,
+            "listed": bool(self.listed[i]) if self.has_catalogue and self.singular[i] else None,
             "circuits": [list(c) for c in self.circuit_sets(i)],
             "distance": num(self.distance[i]),
             "singular_distance": num(self.singular_distance[i]),

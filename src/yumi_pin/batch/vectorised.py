@@ -382,7 +382,7 @@ def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None) -> list[Verdict]
         if not live[p] or not found[p]:
             d = dg[p] if cg[p] else math.nan
             nearest = xg[p] if cg[p] else None
-            out.append(Verdict(6, False, (), None if cat is None else False, (), d, nearest, d))
+            out.append(Verdict(6, False, (), None, (), d, nearest, d))  # regular: listed means nothing
             continue
         rank, _, d, x, fs = min(found[p], key=lambda c: c[:3])
         labels = () if cat is None else cat.cases_of(fs)

@@ -2,7 +2,8 @@
 
 Like RobotStudio, the command line speaks degrees and millimetres (``--rad`` switches joint input
 to radians); the Python API speaks radians and metres. Joint values are in the seed's order
-q1..q7 (ABB axes 1, 2, 7, 3, 4, 5, 6). Each group of commands is a module of this package.
+q1..q7 (ABB axes 1, 2, 7, 3, 4, 5, 6), or with ``--abb`` in ABB's (axes 1..6, then axis 7 as
+``eax_a``: :mod:`yumi_pin.cli.joint_order`). Each group of commands is a module of this package.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import sys
 from collections.abc import Sequence
 
 from yumi_pin import __version__
-from yumi_pin.cli import atlas, batch, inverse, kinematics, model, rank, singularities, viz
+from yumi_pin.cli import atlas, batch, collision, inverse, kinematics, model, rank, singularities, viz
 from yumi_pin.cli.args import Parser, UsageError, one_line
 
 __all__ = ["build_parser", "main"]
@@ -24,8 +25,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = Parser(
         prog="yumi-pin",
         description="Kinematics and singularities of ABB's single-arm YuMi (IRB 14050). "
-        "Joint values are in the seed paper's order q1..q7 (ABB axes 1, 2, 7, 3, 4, 5, 6), "
-        "in degrees unless --rad; positions in millimetres.",
+        "Joint values are in the seed paper's order q1..q7 (ABB axes 1, 2, 7, 3, 4, 5, 6), or "
+        "with --abb in ABB's (axes 1..6 then axis 7: rax_1..rax_6, eax_a), in degrees unless --rad; "
+        "positions in millimetres.",
     )
     parser.add_argument("--version", action="version", version=f"yumi-pin {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -36,7 +38,8 @@ def build_parser() -> argparse.ArgumentParser:
     atlas.add_commands(sub)  # atlas
     inverse.add_commands(sub)  # ik, arm-angles, escape
     viz.add_commands(sub)  # show, gallery
-    model.add_commands(sub)  # urdf, joints
+    model.add_commands(sub)  # urdf, srdf, mjcf, joints
+    collision.add_commands(sub)  # collisions
     rank.add_commands(sub)  # lowest-rank
     return parser
 

@@ -20,6 +20,7 @@ from yumi_pin.batch import classify_batch
 from yumi_pin.batch.screening import ENGINES, engine_of
 from yumi_pin.cli.args import UsageError, non_negative, whole_number
 from yumi_pin.cli.batch_output import make_writer
+from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.cli.poses import count_poses, iter_pose_chunks
 
 __all__ = [
@@ -95,10 +96,11 @@ def _engine(name: str) -> str:
 def classify_file(args: argparse.Namespace, kind: str, arm: Arm = YUMI) -> int:
     """``classify --file``: every pose of the file, through the batch engine, written as ``kind``."""
     engine = _engine(args.engine)
-    chunks = iter_pose_chunks(args.file, args.rad, arm)
+    order = JointOrder.of(args, arm)
+    chunks = iter_pose_chunks(args.file, args.rad, arm, abb=order.abb)
     first = next(chunks)  # a file that is unreadable from the start fails before anything is written
     with open_output(args.output) as out, progress_bar(count_poses(args.file), args.quiet) as advance:
-        writer = make_writer(kind, out, len(first.q[0]))
+        writer = make_writer(kind, out, len(first.q[0]), order)
         try:
             for chunk in itertools.chain([first], chunks):
                 result = classify_batch(
@@ -118,7 +120,7 @@ def classify_file(args: argparse.Namespace, kind: str, arm: Arm = YUMI) -> int:
 def _read_path(args: argparse.Namespace, arm: Arm):
     import numpy as np
 
-    chunks = list(iter_pose_chunks(args.file, args.rad, arm, time_column=True))
+    chunks = list(iter_pose_chunks(args.file, args.rad, arm, time_column=True, abb=args.abb))
     q = np.concatenate([c.q for c in chunks])
     times = [c.t for c in chunks]
     t = None if any(x is None for x in times) else np.concatenate(times)
@@ -136,6 +138,7 @@ def check_path_command(args: argparse.Namespace) -> int:
 
     engine = _engine(args.engine)
     arm = arm_of(args)
+    order = JointOrder.of(args, arm)
     if args.plot is not None:
         from yumi_pin.cli.args import plot_path
 
@@ -157,13 +160,18 @@ def check_path_command(args: argparse.Namespace) -> int:
             raise UsageError(f"{args.file}: {exc}") from None
     if args.samples is not None:
         with open_output(args.samples) as out:
-            write_samples(report, out)
+            write_samples(report, out, order)
     if args.plot is not None:
         plot_path_report(report, args.plot)
     if args.json:
-        print(json.dumps(report.to_dict(samples=args.samples is None)))
+        found = report.to_dict(samples=args.samples is None)
+        if "sample_by_sample" in found:
+            found["sample_by_sample"] = [
+                order.annotate(s, {"q_deg": row}) for s, row in zip(found["sample_by_sample"], q, strict=True)
+            ]
+        print(json.dumps(found))
     else:
-        print("\n".join(path_summary(report, args.file)))
+        print("\n".join(path_summary(report, args.file, order)))
     return 1 if report.meets_singularity else 0
 
 
@@ -177,10 +185,18 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "exits 1 if it meets a singularity",
     )
     p.add_argument(
-        "file", metavar="FILE", help="the samples: .csv with a header q1..q7 and an optional t (s), or .npy"
+        "file",
+        metavar="FILE",
+        help="the samples: .csv with a header q1..q7 (or ABB's rax_1..rax_6, eax_a) and an optional t (s), "
+        "or .npy (n x 7, or a structured array with those field names)",
     )
     p.add_argument(
         "--rad", action="store_true", help="joint values in the file are in radians (default degrees)"
+    )
+    add_abb(
+        p,
+        "a plain .npy file is in ABB's order (axes 1..6 then axis 7: rax_1..rax_6, eax_a; a .csv header "
+        "or .npy field names say their order themselves); joint values are printed in that order too",
     )
     add_tol(p)
     p.add_argument(

@@ -1,8 +1,10 @@
 """Writing the batch engine's results as they come: a table, CSV, JSON or JSON Lines (``--format``).
 
-Degrees, like the rest of the command line. Each writer writes a chunk's rows at once and flushes,
-so a run stopped by a bad row (or by the user) leaves every row before it on disk, complete; the
-JSON writer closes its array on the way out.
+Degrees, like the rest of the command line; joint values in the seed's order, or ABB's with
+``--abb`` (a :class:`yumi_pin.cli.joint_order.JointOrder`: CSV columns ``rax_1_deg``..
+``eax_a_deg``, JSON keys ``q_abb_deg``/``nearest_abb_deg`` beside the seed's). Each writer writes
+a chunk's rows at once and flushes, so a run stopped by a bad row (or by the user) leaves every row
+before it on disk, complete; the JSON writer closes its array on the way out.
 """
 
 from __future__ import annotations
@@ -15,26 +17,31 @@ from typing import TextIO
 import numpy as np
 
 from yumi_pin.batch import BatchClassification
+from yumi_pin.cli.joint_order import JointOrder
 
 __all__ = ["FORMATS", "make_writer"]
 
 FORMATS = ("table", "csv", "json", "jsonl")
 
 
-def pose_record(label: str, r: BatchClassification, i: int) -> dict:
-    """One pose's result as a JSON object: :meth:`BatchClassification.record` in degrees, labelled."""
+def pose_record(label: str, r: BatchClassification, i: int, order: JointOrder | None = None) -> dict:
+    """One pose's result as a JSON object: :meth:`BatchClassification.record` in degrees, labelled;
+    with an ABB ``order``, ``q_abb_deg`` and ``nearest_abb_deg`` too."""
     rec = r.record(i)
     deg = {k: None if rec[k] is None else np.degrees(rec[k]).tolist() for k in ("q", "nearest")}
     out = {"pose": label, "q_deg": deg["q"]}
     out |= {k: rec[k] for k in ("flagged", "singular", "rank", "cases", "listed", "circuits")}
     for key in ("distance", "singular_distance"):
         out[f"{key}_deg"] = None if rec[key] is None else math.degrees(rec[key])
-    return out | {"nearest_deg": deg["nearest"], "clearance_deg": math.degrees(rec["clearance"])}
+    out |= {"nearest_deg": deg["nearest"], "clearance_deg": math.degrees(rec["clearance"])}
+    if order is None:
+        return out
+    return order.annotate(out, {"q_deg": r.q[i], "nearest_deg": rec["nearest"]})
 
 
 class _Writer:
-    def __init__(self, out: TextIO, nq: int) -> None:
-        self.out, self.nq = out, nq
+    def __init__(self, out: TextIO, nq: int, order: JointOrder | None = None) -> None:
+        self.out, self.nq, self.order = out, nq, order
 
     def write(self, labels: list[str], r: BatchClassification) -> None:
         raise NotImplementedError
@@ -44,8 +51,8 @@ class _Writer:
 
 
 class _Table(_Writer):
-    def __init__(self, out: TextIO, nq: int) -> None:
-        super().__init__(out, nq)
+    def __init__(self, out: TextIO, nq: int, order: JointOrder | None = None) -> None:
+        super().__init__(out, nq, order)
         out.write(f"{'pose':<12} {'singular':<8} {'rank':>4} {'cases':<36} {'dist (deg)':>10}\n")
 
     def write(self, labels: list[str], r: BatchClassification) -> None:
@@ -60,10 +67,10 @@ class _Table(_Writer):
 
 
 class _Csv(_Writer):
-    def __init__(self, out: TextIO, nq: int) -> None:
-        super().__init__(out, nq)
+    def __init__(self, out: TextIO, nq: int, order: JointOrder | None = None) -> None:
+        super().__init__(out, nq, order)
         self.csv = csv.writer(out, lineterminator="\n")
-        q = [f"q{k}_deg" for k in range(1, nq + 1)]
+        q = order.columns() if order is not None else [f"q{k}_deg" for k in range(1, nq + 1)]
         self.csv.writerow(
             [
                 "pose",
@@ -85,14 +92,16 @@ class _Csv(_Writer):
         def num(x: float) -> str:
             return "" if math.isnan(x) else repr(math.degrees(x))
 
+        shown = self.order.shown if self.order is not None else np.asarray
         rows = []
         for i, label in enumerate(labels):
             circuits = " ".join("{" + ",".join(map(str, c)) + "}" for c in r.circuit_sets(i))
-            listed = ("true" if r.listed[i] else "false") if r.has_catalogue else ""
+            # empty where there is no claim: a regular pose, or an arm without a case catalogue
+            listed = ("true" if r.listed[i] else "false") if r.has_catalogue and r.singular[i] else ""
             rows.append(
                 [
                     label,
-                    *map(repr, np.degrees(r.q[i]).tolist()),
+                    *map(repr, np.degrees(shown(r.q[i])).tolist()),
                     str(bool(r.flagged[i])).lower(),
                     str(bool(r.singular[i])).lower(),
                     int(r.rank[i]),
@@ -102,7 +111,7 @@ class _Csv(_Writer):
                     num(r.distance[i]),
                     num(r.singular_distance[i]),
                     num(r.clearance[i]),
-                    *[num(v) for v in r.nearest[i]],
+                    *[num(v) for v in shown(r.nearest[i])],
                 ]
             )
         self.csv.writerows(rows)
@@ -110,15 +119,15 @@ class _Csv(_Writer):
 
 
 class _Json(_Writer):
-    def __init__(self, out: TextIO, nq: int) -> None:
-        super().__init__(out, nq)
+    def __init__(self, out: TextIO, nq: int, order: JointOrder | None = None) -> None:
+        super().__init__(out, nq, order)
         self.first = True
         out.write("[")
 
     def write(self, labels: list[str], r: BatchClassification) -> None:
         parts = []
         for i, label in enumerate(labels):
-            parts.append(("\n" if self.first else ",\n") + json.dumps(pose_record(label, r, i)))
+            parts.append(("\n" if self.first else ",\n") + json.dumps(pose_record(label, r, i, self.order)))
             self.first = False
         self.out.write("".join(parts))
         self.out.flush()
@@ -130,21 +139,24 @@ class _Json(_Writer):
 
 class _JsonLines(_Writer):
     def write(self, labels: list[str], r: BatchClassification) -> None:
-        self.out.write("".join(json.dumps(pose_record(label, r, i)) + "\n" for i, label in enumerate(labels)))
+        records = (pose_record(label, r, i, self.order) for i, label in enumerate(labels))
+        self.out.write("".join(json.dumps(rec) + "\n" for rec in records))
         self.out.flush()
 
 
-def make_writer(kind: str, out: TextIO, nq: int) -> _Writer:
-    """The writer of format ``kind`` (one of :data:`FORMATS`) on ``out``."""
-    return {"table": _Table, "csv": _Csv, "json": _Json, "jsonl": _JsonLines}[kind](out, nq)
+def make_writer(kind: str, out: TextIO, nq: int, order: JointOrder | None = None) -> _Writer:
+    """The writer of format ``kind`` (one of :data:`FORMATS`) on ``out``; joint values in ``order``
+    (default the seed's)."""
+    return {"table": _Table, "csv": _Csv, "json": _Json, "jsonl": _JsonLines}[kind](out, nq, order)
 
 
 def _when(report, i: int) -> str:
     return f"t = {report.t[i]:.3f} s" if report.timed else f"sample {i}"
 
 
-def path_summary(report, name: str) -> list[str]:
-    """The text ``check-path`` prints: what was checked, then each kind of segment (degrees)."""
+def path_summary(report, name: str, order: JointOrder | None = None) -> list[str]:
+    """The text ``check-path`` prints: what was checked, then each kind of segment (degrees); a
+    joint named in the seed's terms, and in ABB's too with an ABB ``order``."""
     n = len(report)
     span = f", {report.t[0]:.3f} .. {report.t[-1]:.3f} s" if report.timed and n else ""
     lines = [
@@ -190,7 +202,7 @@ def path_summary(report, name: str) -> list[str]:
         worst = np.unravel_index(int(np.argmin(report.margins)), report.margins.shape)
         lines.append(
             f"least joint-limit margin: {math.degrees(float(report.margins[worst])):.3f} deg "
-            f"(q{worst[1] + 1}, sample {worst[0]})"
+            f"({(order or JointOrder(report.arm)).joint(int(worst[1]))}, sample {worst[0]})"
         )
     if report.uncertified:
         lines.append(
@@ -209,16 +221,17 @@ def _fmt(x: float) -> str:
     return "undefined" if x is None or math.isnan(x) else f"{math.degrees(x):.3f}"
 
 
-def write_samples(report, out: TextIO) -> None:
-    """The sample-by-sample CSV of ``check-path --samples`` (degrees)."""
+def write_samples(report, out: TextIO, order: JointOrder | None = None) -> None:
+    """The sample-by-sample CSV of ``check-path --samples`` (degrees); joint columns (values and
+    margins) in ``order`` (default the seed's: ``q1_deg``.., ``margin_q1_deg``..)."""
     names = list(report.algorithmic)
-    nq = report.arm.nq
+    order = order or JointOrder(report.arm)
     w = csv.writer(out, lineterminator="\n")
     w.writerow(
         [
             "sample",
             "t",
-            *[f"q{k}_deg" for k in range(1, nq + 1)],
+            *order.columns(),
             "singular",
             "cases",
             "rank",
@@ -227,7 +240,7 @@ def write_samples(report, out: TextIO) -> None:
             *names,
             "config",
             "arm_angle_deg",
-            *[f"margin_q{k}_deg" for k in range(1, nq + 1)],
+            *order.columns("margin_"),
         ]
     )
     c = report.classification
@@ -240,7 +253,7 @@ def write_samples(report, out: TextIO) -> None:
             [
                 i,
                 repr(float(report.t[i])),
-                *map(repr, np.degrees(c.q[i]).tolist()),
+                *map(repr, np.degrees(order.shown(c.q[i])).tolist()),
                 str(bool(c.singular[i])).lower(),
                 " ".join(c.case_labels(i)),
                 int(c.rank[i]),
@@ -249,7 +262,7 @@ def write_samples(report, out: TextIO) -> None:
                 *[num(report.algorithmic[k][i], False) for k in names],
                 _label(report.config[i]),
                 num(report.arm_angle[i]),
-                *[repr(v) for v in np.degrees(report.margins[i]).tolist()],
+                *[repr(v) for v in np.degrees(order.shown(report.margins[i])).tolist()],
             ]
         )
     out.flush()

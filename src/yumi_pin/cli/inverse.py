@@ -14,6 +14,7 @@ import sys
 import numpy as np
 import pinocchio as pin
 
+from yumi_pin.arms import YUMI
 from yumi_pin.cli.args import (
     UsageError,
     accept_negative_numbers,
@@ -31,6 +32,7 @@ from yumi_pin.cli.inverse_output import (
     print_solutions,
     solution_report,
 )
+from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.inverse import arm_angle_map, best_arm_angle, escape, ik
 from yumi_pin.inverse.rapid import RapidError, parse_jointtarget, parse_robtarget
@@ -128,9 +130,16 @@ def _add_pose_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--all", action="store_true", help="also the solutions outside the joint limits")
     _add_arm_angle_options(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    add_abb(
+        p,
+        "print joint values in ABB's order, as the FlexPendant and a RAPID jointtarget list them: axes "
+        "1..6 then axis 7 (rax_1..rax_6, eax_a), i.e. YuMi's q1 q2 q4 q5 q6 q7 q3; with --json, also "
+        "as *_abb_deg objects keyed rax_1..eax_a",
+    )
 
 
 def _cmd_ik(args: argparse.Namespace) -> int:
+    order = JointOrder.of(args, YUMI)
     pose, from_target = _pose(args)
     psi = _arm_angle(args, from_target)
     config = _config(args.config)
@@ -149,7 +158,7 @@ def _cmd_ik(args: argparse.Namespace) -> int:
             "convention": args.convention,
             "within_limits_only": not args.all,
             "config": list(config) if config else None,
-            "solutions": [solution_report(s, pose, conf) for s in result],
+            "solutions": [solution_report(s, pose, conf, order) for s in result],
             "reason": result.reason,
             "nearest_arm_angle_deg": None
             if result.nearest_arm_angle is None
@@ -157,11 +166,12 @@ def _cmd_ik(args: argparse.Namespace) -> int:
         }
         print(dumps(report))
     else:
-        print_solutions(result, pose, args.rapid, conf)
+        print_solutions(result, pose, args.rapid, conf, order)
     return 0 if len(result) else 1
 
 
 def _cmd_arm_angles(args: argparse.Namespace) -> int:
+    order = JointOrder.of(args, YUMI)
     pose, _ = _pose(args)
     config = _config(args.config)
     reference = parse_reference(args.reference)
@@ -199,7 +209,7 @@ def _cmd_arm_angles(args: argparse.Namespace) -> int:
         from yumi_pin.cli.inverse_output import plot_map
 
         plot_map(m, args.plot, best)
-    print_map(m, args.json, best)
+    print_map(m, args.json, best, order)
     return 0 if m.intervals else 1
 
 
@@ -212,6 +222,7 @@ def _progress():
 
 def _cmd_escape(args: argparse.Namespace) -> int:
     arm = arm_of(args)
+    order = JointOrder.of(args, arm)
     if arm.name != "yumi" and (args.rapid or args.jointtarget is not None):
         raise UsageError("--rapid and --jointtarget are RAPID, for YuMi only")
     if args.jointtarget is not None:
@@ -224,7 +235,7 @@ def _cmd_escape(args: argparse.Namespace) -> int:
         except RapidError as exc:
             raise UsageError(str(exc)) from None
     else:
-        q = parse_pose(args.q, args.rad, arm)
+        q = parse_pose(args.q, args.rad, arm, abb=order.abb)
     clearance = _numbers([args.clearance], 1, "--clearance", "degrees")[0]
     if not 0 < clearance <= 90:
         raise UsageError(f"--clearance must be more than 0 and at most 90 degrees, got {args.clearance}")
@@ -239,7 +250,7 @@ def _cmd_escape(args: argparse.Namespace) -> int:
         )
     except ValueError as exc:
         raise UsageError(str(exc)) from None
-    print_escape(e, args.json, args.rapid)
+    print_escape(e, args.json, args.rapid, order)
     return 0 if e.escaped else 1
 
 
@@ -260,7 +271,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "ik",
         help="every joint solution of a tool0 pose and arm angle (mm, deg)",
         description="Every joint solution of a tool0 pose at an arm angle. Millimetres and degrees "
-        "like RobotStudio; joints in the seed's order q1..q7 (ABB axes 1, 2, 7, 3, 4, 5, 6). "
+        "like RobotStudio; joints in the seed's order q1..q7 (ABB axes 1, 2, 7, 3, 4, 5, 6), or "
+        "in ABB's with --abb. "
         "Exit code 1 when there is no solution (the reason is printed).",
     )
     _add_pose_options(p)
@@ -292,8 +304,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "(the seed's Section 4.3). Exit code 1 if it cannot be escaped.",
     )
     accept_negative_numbers(p)
-    p.add_argument("q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad)")
+    p.add_argument(
+        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
+    )
     p.add_argument("--rad", action="store_true", help="joint values are in radians")
+    add_abb(p)
     p.add_argument("--jointtarget", metavar="TEXT", help="the joint position as a RAPID jointtarget")
     p.add_argument("--clearance", default="5", metavar="DEG", help="distance to reach (deg, default 5)")
     p.add_argument("--no-jump", action="store_true", help="do not look for another solution of the pose")

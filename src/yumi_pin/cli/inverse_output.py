@@ -1,4 +1,7 @@
-"""What the inverse-kinematics commands print and draw: millimetres and degrees, like RobotStudio."""
+"""What the inverse-kinematics commands print and draw: millimetres and degrees, like RobotStudio;
+joint values in the seed's order q1..q7, or with ``--abb`` in ABB's (a
+:class:`yumi_pin.cli.joint_order.JointOrder`: ABB headings, and ``*_abb_deg`` JSON keys beside the
+seed-order ones)."""
 
 from __future__ import annotations
 
@@ -8,7 +11,9 @@ import sys
 
 import numpy as np
 
+from yumi_pin.arms import YUMI
 from yumi_pin.cli.args import UsageError, fixed, plot_path
+from yumi_pin.cli.joint_order import JointOrder
 from yumi_pin.inverse import ArmAngleMap, Escape, IKResult, IKSolution
 from yumi_pin.inverse.rapid import format_jointtarget, format_robtarget, quadrant_matches, robtarget_conf
 from yumi_pin.redundancy import arm_angle
@@ -62,16 +67,14 @@ def _rapid(q: np.ndarray, pose: np.ndarray, label) -> tuple[str, str]:
     )
 
 
-def solution_report(s: IKSolution, pose: np.ndarray, conf=None) -> dict:
+def solution_report(s: IKSolution, pose: np.ndarray, conf=None, order: JointOrder | None = None) -> dict:
     """One solution as plain numbers: degrees, millimetres, the RAPID texts; with a robtarget's
-    ``conf``, the representatives in its quadrants."""
+    ``conf``, the representatives in its quadrants; with an ABB ``order``, ``q_abb_deg`` (and
+    ``alternatives_abb_deg``, ``in_robtarget_quadrants_abb_deg``) too."""
     robtarget, jointtarget = _rapid(s.q, pose, s.config)
-    extra = (
-        {}
-        if conf is None
-        else {"in_robtarget_quadrants_deg": [np.degrees(h).tolist() for h in quadrant_matches_of(s, conf)]}
-    )
-    return {
+    hits = None if conf is None else quadrant_matches_of(s, conf)
+    extra = {} if hits is None else {"in_robtarget_quadrants_deg": [np.degrees(h).tolist() for h in hits]}
+    report = {
         **extra,
         "q_deg": np.degrees(s.q).tolist(),
         "alternatives_deg": np.degrees(s.alternatives).tolist(),
@@ -86,6 +89,12 @@ def solution_report(s: IKSolution, pose: np.ndarray, conf=None) -> dict:
         "robtarget": robtarget,
         "jointtarget": jointtarget,
     }
+    if order is None:
+        return report
+    vectors = {"q_deg": s.q, "alternatives_deg": s.alternatives}
+    if hits is not None:
+        vectors["in_robtarget_quadrants_deg"] = np.reshape(hits, (-1, len(s.q)))
+    return order.annotate(report, vectors)
 
 
 def quadrant_matches_of(s: IKSolution, conf) -> list[np.ndarray]:
@@ -95,7 +104,11 @@ def quadrant_matches_of(s: IKSolution, conf) -> list[np.ndarray]:
     return [r for r in reps if quadrant_matches(r, conf)]
 
 
-def print_solutions(result: IKResult, pose: np.ndarray, rapid: bool, conf=None) -> None:
+def print_solutions(
+    result: IKResult, pose: np.ndarray, rapid: bool, conf=None, order: JointOrder | None = None
+) -> None:
+    """The solutions as ``ik`` prints them: one line each, joint values (deg) in ``order``."""
+    order = order or JointOrder(YUMI)
     where = "within the joint limits" if result.within_limits else "with or without the joint limits"
     print(
         f"arm angle {fixed(math.degrees(result.arm_angle))} deg ({result.convention} convention, "
@@ -105,7 +118,8 @@ def print_solutions(result: IKResult, pose: np.ndarray, rapid: bool, conf=None) 
     if not len(result):
         print(f"no solution: {result.reason}")
         return
-    print("config (s2, s6, sdet)   q1..q7 (deg)" + " " * 58 + "margin  to singular (deg)")
+    head = order.heading()
+    print(f"config (s2, s6, sdet)   {head}" + " " * max(2, 70 - len(head)) + "margin  to singular (deg)")
     for s in result:
         flags = [] if s.within_limits else ["outside the limits"]
         if s.algorithmic.names:
@@ -117,13 +131,12 @@ def print_solutions(result: IKResult, pose: np.ndarray, rapid: bool, conf=None) 
             if not hits:
                 flags.append("no representative in the robtarget's quadrants cf1, cf4, cf6")
             elif not any(np.allclose(h, s.q) for h in hits):
-                flags.append(
-                    "in the robtarget's quadrants as q = " + " ".join(f"{v:.4f}" for v in np.degrees(hits[0]))
-                )
+                shown = " ".join(f"{v:.4f}" for v in np.degrees(order.shown(hits[0])))
+                flags.append(f"in the robtarget's quadrants as {'ABB axes' if order.abb else 'q'} = {shown}")
             else:
                 flags.append("in the robtarget's quadrants cf1, cf4, cf6")
         print(
-            f"{s.config!s:<23} {_deg(s.q)}  {math.degrees(s.margin):7.2f}  "
+            f"{s.config!s:<23} {_deg(order.shown(s.q))}  {math.degrees(s.margin):7.2f}  "
             f"{math.degrees(s.singular_distance):7.2f}" + (f"   [{'; '.join(flags)}]" if flags else "")
         )
         if rapid:
@@ -133,7 +146,7 @@ def print_solutions(result: IKResult, pose: np.ndarray, rapid: bool, conf=None) 
     print(f"every solution reproduces tool0 to {worst * 1e3:.1e} mm and the arm angle to 1e-10 rad or better")
 
 
-def _map_report(m: ArmAngleMap, best) -> dict:
+def _map_report(m: ArmAngleMap, best, order: JointOrder | None = None) -> dict:
     return {
         "convention": m.convention,
         "within_limits_only": m.within_limits,
@@ -152,20 +165,25 @@ def _map_report(m: ArmAngleMap, best) -> dict:
             for i in m.intervals
         ],
         "best": [
-            {
-                "config": list(b.solution.config),
-                "arm_angle_deg": math.degrees(b.arm_angle),
-                "criterion_deg": math.degrees(b.criterion),
-                "q_deg": np.degrees(b.solution.q).tolist(),
-            }
+            (order or JointOrder(YUMI)).annotate(
+                {
+                    "config": list(b.solution.config),
+                    "arm_angle_deg": math.degrees(b.arm_angle),
+                    "criterion_deg": math.degrees(b.criterion),
+                    "q_deg": np.degrees(b.solution.q).tolist(),
+                },
+                {"q_deg": b.solution.q},
+            )
             for b in (best or [])
             if b is not None
         ],
     }
 
 
-def print_map(m: ArmAngleMap, as_json: bool, best) -> None:
-    report = _map_report(m, best)
+def print_map(m: ArmAngleMap, as_json: bool, best, order: JointOrder | None = None) -> None:
+    """The arm-angle map as ``arm-angles`` prints it (JSON with ``as_json``); joint values in ``order``."""
+    order = order or JointOrder(YUMI)
+    report = _map_report(m, best, order)
     if as_json:
         print(dumps(report))
         return
@@ -186,7 +204,7 @@ def print_map(m: ArmAngleMap, as_json: bool, best) -> None:
         print(
             f"best arm angle of {b.solution.config!s}: {r['arm_angle_deg']:.3f} deg "
             f"(min of margin and distance to singular {r['criterion_deg']:.2f} deg), "
-            f"q = {_deg(b.solution.q)}"
+            f"{'ABB axes' if order.abb else 'q'} = {_deg(order.shown(b.solution.q))}"
         )
 
 
@@ -255,7 +273,9 @@ def plot_map(m: ArmAngleMap, path: str, best=None) -> None:
     print(f"wrote {out}", file=sys.stderr)  # stdout stays the map (JSON with --json)
 
 
-def print_escape(e: Escape, as_json: bool, rapid: bool) -> None:
+def print_escape(e: Escape, as_json: bool, rapid: bool, order: JointOrder | None = None) -> None:
+    """What ``escape`` prints (JSON with ``as_json``): joint values (deg) in ``order``."""
+    order = order or JointOrder(YUMI)
     report = {
         "start_deg": np.degrees(e.start).tolist(),
         "q_deg": np.degrees(e.q).tolist(),
@@ -270,16 +290,19 @@ def print_escape(e: Escape, as_json: bool, rapid: bool) -> None:
         "attempts_deg": {k: None if v is None else math.degrees(v) for k, v in e.attempts.items()},
         "jointtarget": format_jointtarget(e.q, digits=6),
     }
+    report = order.annotate(report, {"start_deg": e.start, "q_deg": e.q})
     if as_json:
         print(dumps(report))
         return
-    print(f"start (deg):  {_deg(e.start)}   category {e.category or 'none'}")
+    unit = f"(ABB {order.span}, deg)" if order.abb else "(deg)"
+    width = len(f"start {unit}:") + 2
+    print(f"{f'start {unit}:':<{width}}{_deg(order.shown(e.start))}   category {e.category or 'none'}")
     if e.motion is None and e.escaped:
         print(f"already {_away(e.singular_distance)}: nothing to do")
     elif e.escaped:
         how = _HOW.get(e.motion, f"the {e.motion}")
         print(f"escaped by {how}: {math.degrees(e.joint_motion):.3f} deg of joint motion")
-        print(f"q (deg):      {_deg(e.q)}")
+        print(f"{f'q {unit}:':<{width}}{_deg(order.shown(e.q))}")
         print(f"now {_away(e.singular_distance)}; tool0 held to {e.pose_error:.1e} (m + rad)")
     else:
         print(f"cannot be escaped: {e.reason}")

@@ -1,6 +1,9 @@
 """The kinematics commands: ``fk`` and ``arm-angle``.
 
-Degrees and millimetres in and out, like RobotStudio (``--rad`` for joint input in radians).
+Degrees and millimetres in and out, like RobotStudio (``--rad`` for joint input in radians);
+joint values in the seed's order q1..q7, or ABB's with ``--abb`` (:mod:`yumi_pin.cli.joint_order`).
+``fk --json`` names each field's unit: ``position_mm``, ``rpy_deg``, ``matrix_m`` (the 4x4 pose,
+translation in metres, as :func:`yumi_pin.fk` returns it).
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from yumi_pin.arms import YUMI
 from yumi_pin.cli.args import (
     accept_negative_numbers,
     add_reference,
@@ -20,6 +24,7 @@ from yumi_pin.cli.args import (
     parse_reference,
     reference_label,
 )
+from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.geometry import matrix_to_quaternion, matrix_to_rpy
 from yumi_pin.kinematics import State
@@ -43,13 +48,14 @@ def _arm_angles(state: State, reference: str | np.ndarray, conventions: Sequence
 
 
 def _pose_report(state: State, reference: str | np.ndarray = "z") -> dict:
+    """What ``fk`` reports, one unit per field: degrees, millimetres, and the 4x4 pose in metres."""
     pose = state.fk
     return {
         "q_deg": np.degrees(state.q).tolist(),
         "position_mm": (pose[:3, 3] * 1000).tolist(),
         "rpy_deg": np.degrees(matrix_to_rpy(pose[:3, :3])).tolist(),
         "quaternion_wxyz": matrix_to_quaternion(pose[:3, :3]).tolist(),
-        "matrix": pose.tolist(),
+        "matrix_m": pose.tolist(),
         "within_limits": state.arm.within_limits(state.q),
         "arm_angle_reference": reference_label(reference),
         "arm_angle_deg": {c: a["deg"] for c, a in _arm_angles(state, reference, CONVENTIONS).items()},
@@ -62,13 +68,14 @@ def _angle_text(value: float | None) -> str:
 
 
 def _cmd_fk(args: argparse.Namespace) -> int:
-    state = State(parse_pose(args.q, args.rad))
-    report = _pose_report(state, parse_reference(args.reference))
+    order = JointOrder.of(args, YUMI)
+    state = State(parse_pose(args.q, args.rad, abb=order.abb))
+    report = order.annotate(_pose_report(state, parse_reference(args.reference)), {"q_deg": state.q})
     if args.json:
         print(json.dumps(report))
         return 0
     fmt = "  ".join
-    print(f"q1..q7 (deg):        {fmt(f'{v:.4f}' for v in report['q_deg'])}")
+    print(f"{order.heading() + ':':<20} {fmt(f'{v:.4f}' for v in np.degrees(order.shown(state.q)))}")
     print("tool0 in the base frame:")
     print(f"  position (mm):     {fmt(f'{v:.4f}' for v in report['position_mm'])}")
     print(f"  R P Y (deg):       {fmt(f'{v:.4f}' for v in report['rpy_deg'])}   (R = Rz(Y) Ry(P) Rx(R))")
@@ -83,7 +90,8 @@ def _cmd_fk(args: argparse.Namespace) -> int:
 
 
 def _cmd_arm_angle(args: argparse.Namespace) -> int:
-    state = State(parse_pose(args.q, args.rad))
+    order = JointOrder.of(args, YUMI)
+    state = State(parse_pose(args.q, args.rad, abb=order.abb))
     reference = parse_reference(args.reference)
     conventions = CONVENTIONS if args.convention == "both" else (args.convention,)
     angles = _arm_angles(state, reference, conventions)
@@ -114,11 +122,12 @@ def _cmd_arm_angle(args: argparse.Namespace) -> int:
         "config_label": list(label),
         "kinematic_limitation": {"det_j_minus_3": limitation.det, "distance_deg": distance},
     }
+    report = order.annotate(report, {"q_deg": state.q})
     if args.json:
         print(json.dumps(report))
         return 0
     names = {"abb": "abb (RobotStudio):", "seed": "seed (Eq. 14):"}
-    print(f"q1..q7 (deg):   {'  '.join(f'{v:.4f}' for v in report['q_deg'])}")
+    print(f"{order.heading() + ':':<15} {'  '.join(f'{v:.4f}' for v in np.degrees(order.shown(state.q)))}")
     print(f"arm angle (deg), reference {args.reference}:")
     for c, a in angles.items():
         print(f"  {names[c]:<19}{a['undefined'] or fixed(a['deg'])}")
@@ -139,8 +148,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     """Register ``fk`` and ``arm-angle``."""
     p = sub.add_parser("fk", help="tool0 pose of a joint position")
     accept_negative_numbers(p)
-    p.add_argument("q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad)")
+    p.add_argument(
+        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
+    )
     p.add_argument("--rad", action="store_true", help="joint values are in radians")
+    add_abb(p)
     add_reference(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_fk)
@@ -150,8 +162,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="arm angle (both conventions), algorithmic singularities, configuration label",
     )
     accept_negative_numbers(p)
-    p.add_argument("q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad)")
+    p.add_argument(
+        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
+    )
     p.add_argument("--rad", action="store_true", help="joint values are in radians")
+    add_abb(p)
     p.add_argument(
         "--convention",
         choices=[*(str(c) for c in CONVENTIONS), "both"],

@@ -1,4 +1,5 @@
-"""The model commands: ``urdf`` (the generated URDF) and ``joints`` (numbering, limits, speeds)."""
+"""The model commands: ``urdf`` (the generated URDF), ``srdf`` (its SRDF), ``mjcf`` (the MuJoCo
+model) and ``joints`` (numbering, limits, speeds)."""
 
 from __future__ import annotations
 
@@ -6,24 +7,57 @@ import argparse
 import json
 import math
 import sys
+from pathlib import Path
 
-from yumi_pin.arms import urdf_string, write_urdf
+from yumi_pin.arms import urdf_string
 from yumi_pin.cli.args import UsageError, add_arm, arm_of
 
 __all__ = ["add_commands"]
 
 
-def _cmd_urdf(args: argparse.Namespace) -> int:
-    arm = arm_of(args)
+def _write(args: argparse.Namespace, text: str) -> int:
+    """``text`` to ``--output`` (standard output when absent or ``-``)."""
     if args.output is None or args.output == "-":
-        sys.stdout.write(urdf_string(arm))
+        sys.stdout.write(text)
         return 0
+    if not args.output.strip():
+        raise UsageError("the output path is empty")
+    path = Path(args.output)
+    blocking = next((p for p in reversed(path.parents) if p.exists() and not p.is_dir()), None)
+    if blocking is not None:
+        raise UsageError(f"cannot write {args.output}: {blocking} is a file, not a folder")
+    if path.is_dir():
+        raise UsageError(f"cannot write {args.output}: it is a folder")
     try:
-        path = write_urdf(args.output, arm)
-    except OSError as exc:
-        raise UsageError(f"cannot write {args.output}: {exc.strerror or exc}") from None
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+    except (OSError, ValueError) as exc:  # ValueError: an embedded NUL
+        reason = getattr(exc, "strerror", None) or exc
+        raise UsageError(f"cannot write {args.output}: {reason}") from None
     print(f"wrote {path}", file=sys.stderr)
     return 0
+
+
+def _cmd_urdf(args: argparse.Namespace) -> int:
+    return _write(args, urdf_string(arm_of(args)))
+
+
+def _cmd_srdf(args: argparse.Namespace) -> int:
+    from yumi_pin.kinematics.srdf import srdf_string
+
+    return _write(args, srdf_string(arm_of(args)))
+
+
+def _cmd_mjcf(args: argparse.Namespace) -> int:
+    from yumi_pin.errors import MissingExtraError
+    from yumi_pin.loaders.mujoco import mjcf_string
+
+    arm = arm_of(args)
+    try:
+        text = mjcf_string(arm)
+    except MissingExtraError as exc:
+        raise UsageError(str(exc)) from None
+    return _write(args, text)
 
 
 def _cmd_joints(args: argparse.Namespace) -> int:
@@ -55,13 +89,30 @@ def _cmd_joints(args: argparse.Namespace) -> int:
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
-    """Register ``urdf`` and ``joints``."""
+    """Register ``urdf``, ``srdf``, ``mjcf`` and ``joints``."""
     p = sub.add_parser(
         "urdf", help="write the generated URDF (of YuMi, or of --arm / --urdf's chain in DH form)"
     )
     p.add_argument("-o", "--output", metavar="PATH", help="file to write (default: standard output)")
     add_arm(p)
     p.set_defaults(func=_cmd_urdf)
+
+    p = sub.add_parser(
+        "srdf",
+        help="write the SRDF: the reference posture and the collision pairs left unchecked",
+    )
+    p.add_argument("-o", "--output", metavar="PATH", help="file to write (default: standard output)")
+    add_arm(p)
+    p.set_defaults(func=_cmd_srdf)
+
+    p = sub.add_parser(
+        "mjcf",
+        help="write the MuJoCo model (MJCF): the URDF with the SRDF's pairs excluded and the "
+        "reference keyframe (needs yumi-pin[mujoco])",
+    )
+    p.add_argument("-o", "--output", metavar="PATH", help="file to write (default: standard output)")
+    add_arm(p)
+    p.set_defaults(func=_cmd_mjcf)
 
     p = sub.add_parser("joints", help="joint numbering, ABB axis names, limits and speeds")
     p.add_argument("--json", action="store_true", help="print a JSON array")

@@ -1,16 +1,23 @@
-"""Reading poses from a file, in chunks: ``.csv`` (a header naming q1..q7, optionally t) or ``.npy``.
+"""Reading poses from a file, in chunks: ``.csv`` (a header naming the joints, optionally t) or ``.npy``.
 
-For ``classify --file`` and ``check-path``. Files are read a chunk at a time, so memory stays
-flat on a file of ten million rows (a ``.npy`` is memory-mapped). A bad row ends the reading with a
-:class:`UsageError` naming the file and the line (``.csv``, 1-based) or row (``.npy``, 0-based),
-after the rows before it have been handed out, so their results are not lost.
+For ``classify --file`` and ``check-path``. The joints are named in the seed's order ``q1..q7`` or in
+ABB's, as RAPID's jointtarget names them: ``rax_1..rax_6, eax_a`` (axes 1..6, then axis 7, YuMi's
+q3); any order of the columns, any case. A CSV header (or the field names of a structured ``.npy``)
+says which, so a file with ABB's names needs no ``--abb``; a plain ``.npy`` (an n x 7 array) is in
+the seed's order, or ABB's with ``--abb``. Every chunk handed out is in chain order (the seed's),
+radians.
+
+Files are read a chunk at a time, so memory stays flat on a file of ten million rows (a ``.npy`` is
+memory-mapped). A bad row ends the reading with a :class:`UsageError` naming the file and the line
+(``.csv``, 1-based) or row (``.npy``, 0-based), after the rows before it have been handed out, so
+their results are not lost.
 """
 
 from __future__ import annotations
 
 import csv
 import math
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -18,6 +25,8 @@ import numpy as np
 
 from yumi_pin.arms import YUMI, Arm
 from yumi_pin.cli.args import UsageError
+from yumi_pin.cli.joint_order import JointOrder, read_abb
+from yumi_pin.kinematics.joints import abb_axis_names
 
 __all__ = ["CHUNK_ROWS", "PoseChunk", "count_poses", "iter_pose_chunks"]
 
@@ -27,59 +36,153 @@ CHUNK_ROWS: int = 50_000
 
 @dataclass(frozen=True)
 class PoseChunk:
-    """Consecutive poses of a file: ``labels`` ("line 7", "row 3"), ``q`` (m, n) radians and, when the
-    file has a time column, ``t`` (m,) seconds (else None)."""
+    """Consecutive poses of a file: ``labels`` ("line 7", "row 3"), ``q`` (m, n) radians in chain
+    order and, when the file has a time column, ``t`` (m,) seconds (else None)."""
 
     labels: list[str]
     q: np.ndarray
     t: np.ndarray | None = None
 
 
-def _first_bad(q: np.ndarray) -> int | None:
-    """The index of the first row of ``q`` that is not finite, or None."""
-    bad = ~np.isfinite(q).all(axis=1)
+@dataclass(frozen=True)
+class _Columns:
+    """Where a file's joint values are: ``index`` of the column of each joint (chain order), then of
+    t if there is one; ``names``: those columns' names as the file spells them (for messages)."""
+
+    index: list[int]
+    names: list[str]
+    timed: bool
+
+
+def _columns(
+    header: Sequence[str], arm: Arm, abb: bool, time_column: bool, where: str, what: str = "the header"
+) -> _Columns:
+    """The joint columns a header (or a structured array's field names) names: ``q1..qn`` (the
+    seed's order) or ABB's ``rax_1..rax_6, eax_a``, any order, any case. ``where`` starts each
+    error message (the file, and the line), ``what`` names the header in it."""
+    names = [h.strip().lower() for h in header]
+    n = arm.nq
+    seed = [f"q{i}" for i in range(1, n + 1)]
+    try:
+        vendor = list(abb_axis_names(arm))
+    except ValueError:  # an arm without a vendor axis order: the seed's names only
+        vendor = []
+    span = JointOrder(arm, True).span if vendor else ""
+    has_seed, has_vendor = any(s in names for s in seed), any(v in names for v in vendor)
+    if has_seed and has_vendor:
+        raise UsageError(
+            f"{where}: {what} names both q1..q{n} (the seed's order) and {span} (ABB's); give one"
+        )
+    if has_vendor:
+        wanted = [vendor[j.vendor_axis - 1] for j in arm.joints]  # ABB's name of each joint, chain order
+        missing = [v for v in vendor if v not in names]
+        if missing:
+            raise UsageError(f"{where}: {what} names ABB's axes {span}; missing {', '.join(missing)}")
+    else:
+        if has_seed and abb:
+            raise UsageError(
+                f"{where}: --abb says ABB's order, but {what} names q1..q{n} (the seed's order): "
+                f"rename them {span}, or leave out --abb"
+            )
+        wanted = seed
+        missing = [s for s in seed if s not in names]
+        if missing and not has_seed and vendor:
+            raise UsageError(
+                f"{where}: {what} must name q1..q{n} (the seed's order) or {span} (ABB's), "
+                "in any order; it names none of them"
+            )
+        if missing:
+            raise UsageError(f"{where}: {what} must name q1..q{n}; missing {', '.join(missing)}")
+    twice = next((w for w in wanted if names.count(w) > 1), None)
+    if twice is not None:
+        raise UsageError(f"{where}: {what} names {twice} twice")
+    index = [names.index(w) for w in wanted]
+    timed = time_column and "t" in names
+    if timed:
+        index.append(names.index("t"))
+    return _Columns(index, [header[i].strip() for i in index], timed)
+
+
+def _first_bad(values: np.ndarray) -> int | None:
+    """The index of the first row of ``values`` that is not finite, or None."""
+    bad = ~np.isfinite(values).all(axis=1)
     if not bad.any():
         return None
     return int(np.argmax(bad))
 
 
-def _not_finite(row: np.ndarray, nq: int) -> str:
-    which = ", ".join(f"q{i + 1}={row[i]}" for i in range(nq) if not math.isfinite(row[i]))
+def _not_finite(row: np.ndarray, names: Sequence[str], nq: int) -> str:
+    which = ", ".join(f"{name}={v}" for name, v in zip(names, row, strict=True) if not math.isfinite(v))
     return f"a pose must be {nq} finite numbers, got {which}"
 
 
-def _npy_chunks(path: Path, radians: bool, arm: Arm, rows: int) -> Iterator[PoseChunk]:
+def _npy_chunks(
+    path: Path, radians: bool, arm: Arm, rows: int, abb: bool, time_column: bool
+) -> Iterator[PoseChunk]:
     nq = arm.nq
     unit = "radians" if radians else "degrees"
     try:
         data = np.load(path, mmap_mode="r", allow_pickle=False)
     except (OSError, ValueError) as exc:
         raise UsageError(f"{path}: not a readable .npy array ({exc})") from None
-    if data.ndim == 1 and data.shape == (nq,):
-        data = data[None, :]
-    if data.ndim != 2 or data.shape[1] != nq or not np.issubdtype(data.dtype, np.number):
-        raise UsageError(
-            f"{path}: expected an n x {nq} array of joint values in {unit}, got {data.dtype} {data.shape}"
-        )
+    fields = data.dtype.names
+    if fields is not None:  # a structured array: its field names say the order
+        cols = _columns(fields, arm, abb, time_column, str(path), "the array's fields")
+        chosen = [fields[i] for i in cols.index]
+        for f in chosen:
+            kind = data.dtype[f]
+            if kind.shape != () or kind.kind not in "iuf":
+                raise UsageError(f"{path}: field {f!r} holds {kind}, not one real number per pose")
+        if data.ndim == 0:
+            data = data.reshape(1)
+        if data.ndim != 1:
+            raise UsageError(
+                f"{path}: a structured array must hold one record per pose (1-D), got shape {data.shape}"
+            )
+        names, vendor_order = cols.names, False
+
+        def block_of(start: int) -> np.ndarray:
+            part = data[start : start + rows]
+            return np.column_stack([np.asarray(part[f], dtype=float) for f in chosen]).reshape(
+                -1, len(chosen)
+            )
+
+    else:
+        if data.ndim == 1 and data.shape == (nq,):
+            data = data[None, :]
+        if data.ndim != 2 or data.shape[1] != nq or data.dtype.kind not in "iuf":
+            raise UsageError(
+                f"{path}: expected an n x {nq} array of joint values in {unit}, got {data.dtype} {data.shape}"
+            )
+        order = JointOrder(arm, abb)
+        names, vendor_order, cols = list(order.names), abb, None
+
+        def block_of(start: int) -> np.ndarray:
+            return np.array(data[start : start + rows], dtype=float)
+
     if len(data) == 0:
         raise UsageError(f"{path}: no poses")
     for start in range(0, len(data), rows):
-        block = np.array(data[start : start + rows], dtype=float)
-        q = block if radians else np.radians(block)
-        labels = [f"row {i}" for i in range(start, start + len(q))]
-        bad = _first_bad(q)
+        block = block_of(start)
+        labels = [f"row {i}" for i in range(start, start + len(block))]
+        bad = _first_bad(block)
+        good = block if bad is None else block[:bad]
+        if len(good):
+            q = read_abb(good, arm) if vendor_order else good[:, :nq]
+            q = q if radians else np.radians(q)
+            t = good[:, nq] if cols is not None and cols.timed else None
+            yield PoseChunk(labels[: len(good)], q, t)
         if bad is not None:
-            if bad:
-                yield PoseChunk(labels[:bad], q[:bad])
-            raise UsageError(f"{path}: row {start + bad}: {_not_finite(block[bad], nq)}")
-        yield PoseChunk(labels, q)
+            raise UsageError(f"{path}: row {start + bad}: {_not_finite(block[bad], names, nq)}")
 
 
 def _cells(line: str) -> list[str]:
     return line.split(",") if '"' not in line else next(csv.reader([line]))
 
 
-def _csv_chunks(path: Path, radians: bool, arm: Arm, rows: int, time_column: bool) -> Iterator[PoseChunk]:
+def _csv_chunks(
+    path: Path, radians: bool, arm: Arm, rows: int, time_column: bool, abb: bool
+) -> Iterator[PoseChunk]:
     nq = arm.nq
     try:
         handle = path.open(encoding="utf-8-sig", newline="")  # a spreadsheet may start with a BOM
@@ -95,17 +198,9 @@ def _csv_chunks(path: Path, radians: bool, arm: Arm, rows: int, time_column: boo
             raise UsageError(f"{path}: empty (expected a header q1..q{nq} and one pose a row)") from None
         except UnicodeDecodeError as exc:
             raise UsageError(f"{path}: cannot read ({exc})") from None
-        names = [h.strip().lower() for h in _cells(header.rstrip("\r\n"))]
-        wanted = [f"q{i}" for i in range(1, nq + 1)]
-        missing = [w for w in wanted if w not in names]
-        if missing:
-            raise UsageError(
-                f"{path} line {header_line}: the header must name q1..q{nq}; missing {', '.join(missing)}"
-            )
-        cols = [names.index(w) for w in wanted]
-        t_col = names.index("t") if time_column and "t" in names else None
-        if t_col is not None:
-            cols.append(t_col)
+        head = _cells(header.rstrip("\r\n"))
+        columns = _columns(head, arm, abb, time_column, f"{path} line {header_line}")
+        cols, width = columns.index, len(head)
         labels: list[str] = []
         values: list[list[float]] = []
         seen = 0
@@ -113,7 +208,7 @@ def _csv_chunks(path: Path, radians: bool, arm: Arm, rows: int, time_column: boo
         def flush() -> PoseChunk:
             arr = np.array(values, dtype=float).reshape(-1, len(cols))
             q = arr[:, :nq] if radians else np.radians(arr[:, :nq])
-            return PoseChunk(list(labels), q, None if t_col is None else arr[:, nq])
+            return PoseChunk(list(labels), q, arr[:, nq] if columns.timed else None)
 
         try:
             for n, line in lines:
@@ -122,24 +217,19 @@ def _csv_chunks(path: Path, radians: bool, arm: Arm, rows: int, time_column: boo
                     continue
                 cells = _cells(line.rstrip("\r\n"))
                 problem = None
-                if len(cells) != len(names):
-                    problem = f"{len(cells)} values, but the header has {len(names)} columns"
+                if len(cells) != width:
+                    problem = f"{len(cells)} values, but the header has {width} columns"
                 else:
                     row = []
-                    for c in cols:
+                    for c, name in zip(cols, columns.names, strict=True):
                         try:
                             row.append(float(cells[c]))
                         except ValueError:
-                            problem = f"{names[c]}: {cells[c].strip()!r} is not a number"
+                            problem = f"{name.lower()}: {cells[c].strip()!r} is not a number"
                             break
                     else:
                         if not all(math.isfinite(v) for v in row):
-                            what = [
-                                f"{names[c]}={v}"
-                                for c, v in zip(cols, row, strict=True)
-                                if not math.isfinite(v)
-                            ]
-                            problem = f"a pose must be {nq} finite numbers, got {', '.join(what)}"
+                            problem = _not_finite(np.array(row), [m.lower() for m in columns.names], nq)
                 if problem is not None:
                     if values:
                         yield flush()
@@ -162,18 +252,27 @@ def _csv_chunks(path: Path, radians: bool, arm: Arm, rows: int, time_column: boo
 
 
 def iter_pose_chunks(
-    path_text: str, radians: bool, arm: Arm = YUMI, rows: int = CHUNK_ROWS, time_column: bool = False
+    path_text: str,
+    radians: bool,
+    arm: Arm = YUMI,
+    rows: int = CHUNK_ROWS,
+    time_column: bool = False,
+    *,
+    abb: bool = False,
 ) -> Iterator[PoseChunk]:
-    """The poses of a ``.csv`` (header naming q1..q7; with ``time_column``, an optional ``t`` in
-    seconds) or ``.npy`` (n x 7) file, ``rows`` at a time, joint values in radians (the file's in
-    degrees unless ``radians``). Raises :class:`UsageError` naming the file (and line or row)."""
+    """The poses of a ``.csv`` (a header naming q1..q7 or ABB's rax_1..rax_6, eax_a; with
+    ``time_column``, an optional ``t`` in seconds) or ``.npy`` (n x 7 in the seed's order, or ABB's
+    with ``abb``; or a structured array with those field names) file, ``rows`` at a time: joint
+    values in radians (the file's in degrees unless ``radians``), chain order. With ``abb``, a
+    header naming q1..q7 is an error (the two say different orders). Raises :class:`UsageError`
+    naming the file (and line or row)."""
     path = Path(path_text)
     if not path.is_file():
         raise UsageError(f"{path}: no such file")
     if path.suffix.lower() == ".npy":
-        yield from _npy_chunks(path, radians, arm, rows)
+        yield from _npy_chunks(path, radians, arm, rows, abb, time_column)
     else:
-        yield from _csv_chunks(path, radians, arm, rows, time_column)
+        yield from _csv_chunks(path, radians, arm, rows, time_column, abb)
 
 
 def count_poses(path_text: str) -> int | None:
@@ -182,7 +281,8 @@ def count_poses(path_text: str) -> int | None:
     path = Path(path_text)
     try:
         if path.suffix.lower() == ".npy":
-            return int(np.load(path, mmap_mode="r", allow_pickle=False).shape[0])
+            data = np.load(path, mmap_mode="r", allow_pickle=False)
+            return int(data.shape[0]) if data.ndim else 1
         lines = 0
         with path.open("rb") as handle:
             while block := handle.read(1 << 24):

@@ -10,6 +10,7 @@ import numpy as np
 from yumi_pin.cli.args import UsageError, accept_negative_numbers, add_arm, add_tol, arm_of, fixed, parse_pose
 from yumi_pin.cli.batch import add_batch_options, classify_file
 from yumi_pin.cli.batch_output import FORMATS
+from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.seed import tables
 from yumi_pin.singularities import Classification, classify
 
@@ -45,9 +46,9 @@ def _cmd_tables(args: argparse.Namespace) -> int:
     return 0
 
 
-def _classification_text(result: Classification) -> list[str]:
-    n = len(result.q)
-    lines = [f"q1..q{n} (deg):   {'  '.join(fixed(v) for v in np.degrees(result.q))}"]
+def _classification_text(result: Classification, order: JointOrder) -> list[str]:
+    """What ``classify`` prints for one pose: degrees, millimetres; joint values in ``order``."""
+    lines = [f"{order.heading() + ':':<15} {'  '.join(fixed(v) for v in np.degrees(order.shown(result.q)))}"]
     if not result.singular:
         far = "none found" if result.distance_deg is None else f"{result.distance_deg:.3f} deg away"
         lines.append(
@@ -62,9 +63,11 @@ def _classification_text(result: Classification) -> list[str]:
         whose = "the seed's" if result.arm is None or result.arm.name == "yumi" else "the arm's"
         kind = f"not one of {whose} cases (listed: false)"
     lines.append(f"singular, rank {result.rank}: {kind}")
-    lines.append(f"  exactly singular pose classified, {result.distance_deg:.4f} deg away (deg):")
-    lines.append(f"    {'  '.join(fixed(v) for v in np.degrees(result.nearest))}")
-    lines.append("  dependent joint axes there (circuits):")
+    where = f"ABB {order.span}, deg" if order.abb else "deg"
+    lines.append(f"  exactly singular pose classified, {result.distance_deg:.4f} deg away ({where}):")
+    lines.append(f"    {'  '.join(fixed(v) for v in np.degrees(order.shown(result.nearest)))}")
+    numbers = ", seed joint numbers" if order.abb else ""
+    lines.append(f"  dependent joint axes there (circuits{numbers}):")
     lines += [f"    {{{', '.join(map(str, r.axes))}}}: {r.text}" for r in result.relations]
     lines.append("  lost motion (wrenches reciprocal to every joint screw, base frame, mm):")
     for w in result.lost_motion:
@@ -88,14 +91,17 @@ def _cmd_classify(args: argparse.Namespace) -> int:
         return classify_file(args, kind or "table", arm)
     if args.output is not None or kind not in (None, "table", "json"):
         raise UsageError("--output and --format csv/jsonl are for --file; one pose prints text or --json")
+    order = JointOrder.of(args, arm)
     try:
-        result = classify(parse_pose(args.q, args.rad, arm), tol_deg=args.tol_deg, arm=arm)
+        result = classify(parse_pose(args.q, args.rad, arm, abb=order.abb), tol_deg=args.tol_deg, arm=arm)
     except ValueError as exc:  # an arm of fewer than six joints
         raise UsageError(str(exc)) from None
     if kind == "json":
-        print(json.dumps(result.to_dict()))
+        print(
+            json.dumps(order.annotate(result.to_dict(), {"q_deg": result.q, "nearest_deg": result.nearest}))
+        )
         return 0
-    print("\n".join(_classification_text(result)))
+    print("\n".join(_classification_text(result, order)))
     return 0
 
 
@@ -114,12 +120,22 @@ def add_classify(sub: argparse._SubParsersAction) -> None:
     """Register ``classify``."""
     p = sub.add_parser("classify", help="kinematic singularity classification (the seed's cases) of poses")
     accept_negative_numbers(p)
-    p.add_argument("q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad)")
+    p.add_argument(
+        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
+    )
     p.add_argument("--rad", action="store_true", help="joint values (also in --file) are in radians")
+    add_abb(
+        p,
+        "joint values typed, and a plain .npy --file, are in ABB's order: axes 1..6 then axis 7 "
+        "(rax_1..rax_6, eax_a), i.e. YuMi's q1 q2 q4 q5 q6 q7 q3 (a .csv header or .npy field names "
+        "rax_1..rax_6, eax_a say so themselves); joint values are printed in that order too (joint "
+        "numbers in circuits stay the seed's)",
+    )
     p.add_argument(
         "--file",
         metavar="PATH",
-        help="poses to classify with the batch engine, streamed: .csv with a header q1..q7, or .npy (n x 7)",
+        help="poses to classify with the batch engine, streamed: .csv with a header q1..q7 (or ABB's "
+        "rax_1..rax_6, eax_a), or .npy (n x 7, or a structured array with those field names)",
     )
     add_tol(p)
     p.add_argument("--json", action="store_true", help="print JSON: one object, or an array for --file")

@@ -1,6 +1,7 @@
 """The drawing commands: ``show`` (a scene served locally, or one HTML page) and ``gallery``.
 
-They import :mod:`yumi_pin.viz` (and so meshcat) only when run.
+They import :mod:`yumi_pin.viz` (and so meshcat and Pillow, the ``yumi-pin[viz]`` extra) only
+when run; without them they say so in one line and exit 2.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from yumi_pin.cli.args import (
     parse_reference,
     port,
 )
+from yumi_pin.cli.joint_order import add_abb
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.redundancy import CONVENTIONS
 from yumi_pin.seed import paper_examples
@@ -27,20 +29,38 @@ from yumi_pin.tolerances import TOL_DEG
 __all__ = ["add_commands"]
 
 
+def _viz():
+    """:mod:`yumi_pin.viz`, imported now (it loads meshcat and Pillow); a UsageError naming what to
+    install when one is missing."""
+    try:
+        from yumi_pin import viz  # loads meshcat: only for the commands that draw
+    except ImportError as exc:
+        if "yumi-pin[viz]" not in str(exc):  # not a missing extra: a bug, shown as one
+            raise
+        raise UsageError("drawing " + str(exc).removeprefix("yumi_pin.viz ")) from None
+    return viz
+
+
+def _colors(color: int | tuple[int, ...]) -> str:
+    return "/".join(f"#{c:06x}" for c in (color if isinstance(color, tuple) else (color,)))
+
+
 def _scene_for(args: argparse.Namespace):
     """The scene ``show`` draws: a case or figure name, or --deg joint values."""
-    from yumi_pin import viz  # loads meshcat: only for the commands that draw
+    viz = _viz()
 
     conventions = {"none": (), "both": CONVENTIONS}.get(args.arm_angle, (args.arm_angle,))
     reference = parse_reference(args.reference)
     if args.name is not None and args.deg is not None:
         raise UsageError("give a case (e.g. A2a, C, Fig4) or --deg Q1..Q7, not both")
+    if args.abb and args.deg is None:
+        raise UsageError("--abb goes with --deg (joint values in ABB's order)")
     if args.name is None and args.deg is None:
         raise UsageError("say what to show: a case (e.g. A2a, C, Fig4), a figure (e.g. fig3) or --deg Q1..Q7")
     try:
         if args.deg is not None:
             return viz.pose_scene(
-                parse_pose(args.deg, radians=False),
+                parse_pose(args.deg, radians=False, abb=args.abb),
                 tol_deg=args.tol_deg,
                 conventions=conventions,
                 reference=reference,
@@ -65,8 +85,7 @@ def _scene_for(args: argparse.Namespace):
 
 
 def _cmd_show(args: argparse.Namespace) -> int:
-    from yumi_pin import viz
-
+    viz = _viz()
     if args.html is not None and not args.html.strip():
         raise UsageError("--html needs a file name")
     scene = _scene_for(args)
@@ -87,7 +106,9 @@ def _cmd_show(args: argparse.Namespace) -> int:
         print(f"{scene.title}: serving at {server.web_url} {until}", flush=True)
         for paragraph in scene.caption:
             print(f"  {paragraph}")
-        print("  colours: " + "; ".join(f"#{color:06x} {text}" for text, color in scene.legend), flush=True)
+        print(
+            "  colours: " + "; ".join(f"{_colors(color)} {text}" for text, color in scene.legend), flush=True
+        )
         try:
             time.sleep(args.timeout if args.timeout is not None else 10**9)
         except KeyboardInterrupt:
@@ -97,8 +118,7 @@ def _cmd_show(args: argparse.Namespace) -> int:
 
 
 def _cmd_gallery(args: argparse.Namespace) -> int:
-    from yumi_pin import viz
-
+    viz = _viz()
     if not args.out.strip():
         raise UsageError("--out needs a folder name")
     out = Path(args.out)
@@ -114,6 +134,8 @@ def _cmd_gallery(args: argparse.Namespace) -> int:
         print(path)
     pages = sum(p.suffix == ".html" for p in written) - 1
     print(f"{pages} figure page{'s' if pages != 1 else ''} and an index: open {written[-1]}")
+    if args.thumbnails is None and not any(p.suffix == ".png" for p in written):
+        print("no Chromium on PATH, so the index has no pictures (--no-thumbnails: do not look for it)")
     return 0
 
 
@@ -130,7 +152,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     )
     accept_negative_numbers(p)
     p.add_argument("name", nargs="?", metavar="CASE", help="a case label (e.g. A2a, C, Fig4) or a figure")
-    p.add_argument("--deg", nargs="+", metavar="Q", help="q1..q7 in degrees, instead of CASE")
+    p.add_argument(
+        "--deg", nargs="+", metavar="Q", help="q1..q7 in degrees (ABB's order with --abb), instead of CASE"
+    )
+    add_abb(p, help="--deg's values are in ABB's order: axes 1..6 then axis 7 (rax_1..rax_6, eax_a)")
     p.add_argument(
         "--html", metavar="FILE", help="write a self-contained HTML page and exit (no server left running)"
     )
@@ -160,6 +185,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="folder to write into (created if missing)")
     p.add_argument("--only", nargs="+", metavar="FIGURE", help="only these figures (e.g. fig2a fig3)")
     p.add_argument(
-        "--thumbnails", action="store_true", help="picture each page for the index (needs Chromium)"
+        "--thumbnails",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="picture each page for the index with headless Chromium (default: when Chromium is on "
+        "PATH; --thumbnails insists, --no-thumbnails skips)",
     )
     p.set_defaults(func=_cmd_gallery)

@@ -14,7 +14,7 @@ from yumi_pin.kinematics.jacobians import (
     singular_value_ratio,
     singular_values,
 )
-from yumi_pin.kinematics.joints import as_joint_vector, dh_frames, within_limits
+from yumi_pin.kinematics.joints import as_joint_vector, dh_frames, from_abb, to_abb, within_limits
 from yumi_pin.kinematics.model import URDF_PATH, arm_model, build_model, load_model, load_models, urdf_path
 from yumi_pin.kinematics.nullspace import null_space
 from yumi_pin.kinematics.screws import joint_axes, screw_derivatives
@@ -32,6 +32,7 @@ __all__ = [
     "fk",
     "frame_placement",
     "frames",
+    "from_abb",
     "jacobian",
     "joint_axes",
     "joint_placements",
@@ -43,6 +44,7 @@ __all__ = [
     "singular_value_ratio",
     "singular_values",
     "table1_dimensions",
+    "to_abb",
     "urdf_path",
     "within_limits",
 ]

@@ -14,32 +14,58 @@ its own. Nothing in the package keeps a Data between calls.
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable
 from pathlib import Path
+from typing import TypeVar
 
 import pinocchio as pin
 
 from yumi_pin.arms import Arm, resolve, urdf_string
 
-__all__ = ["URDF_PATH", "arm_model", "build_model", "load_model", "load_models", "urdf_path"]
+__all__ = [
+    "SRDF_PATH",
+    "URDF_PATH",
+    "arm_model",
+    "build_model",
+    "load_model",
+    "load_models",
+    "srdf_path",
+    "urdf_path",
+]
 
 _PACKAGE = Path(__file__).resolve().parents[1]  # src/yumi_pin (or site-packages/yumi_pin)
-_BUILD_LOCK = threading.Lock()
+_BUILD_LOCK = threading.RLock()  # reentrant: a memo's build may build another memo (the model)
+T = TypeVar("T")
+
+
+def _shipped(name: str | None) -> Path | None:
+    """Where a file the package ships under ``urdf/`` is: ``yumi_pin/data/<name>`` in an installed
+    wheel, ``urdf/<name>`` in a source checkout or an editable install."""
+    if name is None:
+        return None
+    packaged = _PACKAGE / "data" / name
+    if packaged.is_file():
+        return packaged
+    return _PACKAGE.parents[1] / "urdf" / name
 
 
 def urdf_path(arm: Arm | None = None) -> Path | None:
     """Path of the arm's committed URDF (``urdf/<file>`` in the repository, ``yumi_pin/data/<file>``
     in an installed wheel), or None for an arm the package does not ship a file for."""
-    arm = resolve(arm)
-    if arm.urdf_file is None:
-        return None
-    packaged = _PACKAGE / "data" / arm.urdf_file  # installed wheel
-    if packaged.is_file():
-        return packaged
-    return _PACKAGE.parents[1] / "urdf" / arm.urdf_file  # source checkout / editable install
+    return _shipped(resolve(arm).urdf_file)
 
 
-#: Path of YuMi's generated URDF (``urdf/yumi_single_arm.urdf`` in the repository).
-URDF_PATH: Path = urdf_path()
+def srdf_path(arm: Arm | None = None) -> Path | None:
+    """Path of the arm's committed SRDF (beside its URDF; :mod:`yumi_pin.kinematics.srdf`), or
+    None for an arm the package does not ship one for."""
+    return _shipped(resolve(arm).srdf_file)
+
+
+#: Path of YuMi's generated URDF (``urdf/yumi_single_arm.urdf`` in the repository), a ``str`` as
+#: every tool takes it (``mujoco.MjModel.from_xml_path(URDF_PATH)``); :func:`urdf_path` for a Path.
+URDF_PATH: str = str(urdf_path())
+#: Path of YuMi's SRDF (``urdf/yumi_single_arm.srdf``): reference posture, disabled collision pairs.
+SRDF_PATH: str = str(srdf_path())
 
 
 def _add_dh_frames(model: pin.Model, arm: Arm) -> None:
@@ -93,15 +119,19 @@ def load_models(
     return model, collision, visual
 
 
+def memo(arm: Arm, key: str, build: Callable[[Arm], T]) -> T:
+    """What ``build(arm)`` returns, built on the first call for this arm (under a lock) and kept on
+    the arm, a memo on a frozen value: the caller must never change it."""
+    value = arm.__dict__.get(key)
+    if value is None:
+        with _BUILD_LOCK:
+            value = arm.__dict__.get(key)
+            if value is None:
+                value = arm.__dict__[key] = build(arm)
+    return value
+
+
 def arm_model(arm: Arm | str | None = None) -> pin.Model:
     """The Pinocchio model ``arm`` (default YuMi) shares with the package's functions: built on first
     use, then read only. Do not change it; :func:`build_model` gives one of your own."""
-    arm = resolve(arm)
-    model = arm.__dict__.get("_pinocchio_model")
-    if model is None:
-        with _BUILD_LOCK:
-            model = arm.__dict__.get("_pinocchio_model")
-            if model is None:
-                model = build_model(arm)
-                arm.__dict__["_pinocchio_model"] = model  # a memo on a frozen value, never changed after
-    return model
+    return memo(resolve(arm), "_pinocchio_model", build_model)

@@ -55,8 +55,9 @@ class Classification:
     - ``singular``: an exactly singular pose lies within ``tol``;
     - ``cases``: the arm's case labels whose circuits all hold at ``nearest`` (YuMi: A1b and B1b
       together);
-    - ``listed``: True when singular in one of the arm's cases, False otherwise (a singular pose with
-      ``listed`` False lies outside the catalogue); None for an arm without a catalogue;
+    - ``listed``: for a singular pose, True when it is in one of the arm's cases and False when it
+      is not (it lies outside the catalogue: an unlisted singularity); None for a regular pose
+      (there is no singularity to list) and for an arm without a catalogue;
     - ``circuits``: minimal dependent sets of joint screws at ``nearest`` (1-based joint numbers);
     - ``relations``/``conditions``: the line geometry of each circuit, as objects and as text;
     - ``nearest``/``distance``: the pose classified (rad) and its joint-space distance (rad): of the
@@ -271,7 +272,7 @@ def _regular(state: State, tol: float, generic: Projection) -> Classification:
         rank=6,
         singular=False,
         cases=(),
-        listed=None if state.arm.cases is None else False,
+        listed=None,  # regular: no singularity, listed or not
         circuits=(),
         relations=(),
         distance=d_any,

@@ -14,7 +14,7 @@ from yumi_pin.viz.figures import FIGURES
 from yumi_pin.viz.scene import Scene
 from yumi_pin.viz.server import MeshcatServer
 
-__all__ = ["notebook_view", "static_html", "write_gallery", "write_html"]
+__all__ = ["colors_of", "notebook_view", "static_html", "write_gallery", "write_html"]
 
 _OVERLAY_CSS = """
 #yumi-pin-caption { position: absolute; top: 10px; left: 10px; max-width: 330px; padding: 8px 12px;
@@ -25,13 +25,21 @@ _OVERLAY_CSS = """
 #yumi-pin-caption ul { margin: 6px 0 0 0; padding-left: 0; list-style: none; }
 #yumi-pin-caption li span { display: inline-block; width: 12px; height: 12px; margin-right: 6px;
   vertical-align: -1px; border-radius: 2px; }
+#yumi-pin-caption li span + span { margin-left: -4px; }
 """
+
+
+def colors_of(entry_color: int | tuple[int, ...]) -> tuple[int, ...]:
+    """The colours (0xRRGGBB) of a legend entry: one, or a tuple of them."""
+    return entry_color if isinstance(entry_color, tuple) else (entry_color,)
 
 
 def _overlay(scene: Scene) -> str:
     paras = "".join(f"<p>{html.escape(p)}</p>" for p in scene.caption)
     legend = "".join(
-        f'<li><span style="background:#{color:06x}"></span>{html.escape(text)}</li>'
+        "<li>"
+        + "".join(f'<span style="background:#{c:06x}"></span>' for c in colors_of(color))
+        + f"{html.escape(text)}</li>"
         for text, color in scene.legend
     )
     return (
@@ -65,18 +73,21 @@ def write_html(scene: Scene, path: str | Path) -> Path:
 
 
 def write_gallery(
-    out: str | Path, names: Iterable[str] | None = None, thumbnails: bool = False
+    out: str | Path, names: Iterable[str] | None = None, thumbnails: bool | None = None
 ) -> list[Path]:
     """Write one static page per figure (:data:`FIGURES`, or ``names``) and an ``index.html`` into
-    the folder ``out`` (created if missing). With ``thumbnails``, headless Chromium photographs each
-    page into ``out/thumbs/NAME.png`` for the index (RuntimeError without Chromium). Returns the
-    paths written, the index last."""
+    the folder ``out`` (created if missing). Headless Chromium photographs each page into
+    ``out/thumbs/NAME.png`` (1000 x 640 pixels) for the index: with ``thumbnails=None`` (the
+    default) when Chromium is on PATH, with ``True`` always (RuntimeError without Chromium), with
+    ``False`` never. Returns the paths written, the index last."""
     out = Path(out)
     chosen = list(FIGURES) if names is None else list(dict.fromkeys(n.lower() for n in names))
     for n in chosen:
         if n not in FIGURES:
             raise ValueError(f"no figure {n!r}; the figures are: {', '.join(FIGURES)}")
-    if thumbnails and find_chromium() is None:
+    if thumbnails is None:
+        thumbnails = find_chromium() is not None
+    elif thumbnails and find_chromium() is None:
         raise RuntimeError("thumbnails need Chromium on PATH (on Debian: apt-get install chromium)")
     out.mkdir(parents=True, exist_ok=True)
     written, entries = [], []

@@ -11,13 +11,22 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
-from yumi_pin.geometry import meeting_point
+from yumi_pin.geometry import LineRelation, meeting_point
 from yumi_pin.kinematics import State, as_state, singular_value_ratio
 from yumi_pin.redundancy import CONVENTIONS, arm_angle_geometry
 from yumi_pin.seed import UNLISTED_SINGULAR_DEG, paper_example
 from yumi_pin.singularities import classify, config_label, kinematic_limitation
-from yumi_pin.viz.items import arm_angle_items, axis_items, relation_items, wrench_items
-from yumi_pin.viz.scene import COLORS, Scene, fmt_mm, fmt_q
+from yumi_pin.viz.items import (
+    arm_angle_items,
+    axis_items,
+    floor_items,
+    frame_items,
+    relation_color,
+    relation_groups,
+    relation_items,
+    wrench_items,
+)
+from yumi_pin.viz.scene import COLORS, FLOOR_SPACING, Item, Scene, fmt_mm, fmt_q
 
 __all__ = ["FIG2", "FIG3_POSE_DEG", "FIGURES", "case_scene", "figure", "pose_scene"]
 
@@ -78,10 +87,10 @@ def pose_scene(
         near = shown_state.frames[state.arm.wcp if state.arm.wcp is not None else -1][:3, 3]
         items += wrench_items(c.lost_motion, near)
         legend.insert(0, ("axes of the conditions", COLORS["highlight"]))
-        for k, rel in enumerate(c.relations, start=1):
-            if rel.points or rel.planes or rel.lines:  # a linear complex draws nothing of its own
-                legend.append((rel.text, COLORS[f"relation {(k - 1) % 4 + 1}"]))
-        legend.append(("lost motion: wrench axes", COLORS["wrench"]))
+        for group in relation_groups(c.relations):  # a linear complex draws nothing of its own
+            legend.append((_group_text([c.relations[k - 1] for k in group]), relation_color(group[0])))
+        if c.lost_motion:
+            legend.append(("lost motion: wrench axes", COLORS["wrench"]))
         where = (
             ", ".join(c.cases)
             if c.listed
@@ -107,6 +116,13 @@ def pose_scene(
         caption.append(
             f"Regular (rank 6): singular-value ratio {singular_value_ratio(state):.1e}{near}. q = {fmt_q(q)}."
         )
+    renumbered = [j for j in state.arm.joints if j.vendor_axis != j.number]
+    if renumbered and legend:  # say once what the labels' brackets are: "L3 (axis 7)" on YuMi
+        j = renumbered[0]
+        note = (
+            f' ("L{j.number} (axis {j.vendor_axis})": joint {j.number} is the maker\'s axis {j.vendor_axis})'
+        )
+        legend[0] = (legend[0][0] + note, legend[0][1])
     conventions = tuple(conventions)
     if conventions:
         items += arm_angle_items(shown_state, conventions, reference)
@@ -119,6 +135,12 @@ def pose_scene(
                 legend.append(
                     ("the seed's arm plane (normal h4) and phi (Eq. 14), from n to h4", COLORS["seed"])
                 )
+    items += frame_items(shown_state)
+    items += floor_items(state.arm)
+    legend.append(
+        (f"base and {state.arm.tool_link} frames: x, y, z", (COLORS["x"], COLORS["y"], COLORS["z"]))
+    )
+    legend.append((f"floor: z = 0 of the base frame, lines {FLOOR_SPACING:g} m apart", COLORS["floor"]))
     heading = title or (
         f"yumi-pin: {', '.join(c.cases)}"
         if c.listed
@@ -128,7 +150,29 @@ def pose_scene(
             else f"yumi-pin: {state.arm.title}"
         )
     )
-    return Scene(shown, heading, tuple(caption), tuple(items), tuple(legend), c, arm=state.arm)
+    return Scene(shown, heading, tuple(caption), tuple(items), _drawn(legend, items), c, arm=state.arm)
+
+
+def _group_text(group: list[LineRelation]) -> str:
+    """The legend of relations drawn as one (:func:`relation_groups`): "L1, L2, L5, L6 and L1, L2,
+    L6, L7 belong to a regulus (...), the same one" when their texts differ only in the axes."""
+    if len(group) == 1:
+        return group[0].text
+    heads = [", ".join(f"L{i}" for i in rel.axes) for rel in group]
+    tails = {rel.text[len(h) :] for rel, h in zip(group, heads, strict=True) if rel.text.startswith(h)}
+    if len(tails) == 1 and all(rel.text.startswith(h) for rel, h in zip(group, heads, strict=True)):
+        return f"{' and '.join(heads)}{tails.pop()}: one and the same, drawn once"
+    return "; ".join(rel.text for rel in group) + ": the same geometry, drawn once"
+
+
+def _drawn(legend: list[tuple[str, int | tuple[int, ...]]], items: list[Item]) -> tuple:
+    """The legend entries whose every colour some item is drawn in."""
+    used = {it.color for it in items}
+    return tuple(
+        (text, color)
+        for text, color in legend
+        if all(k in used for k in (color if isinstance(color, tuple) else (color,)))
+    )
 
 
 def case_scene(

@@ -1,6 +1,6 @@
 """The items of a scene, built from the analysis: the joint axes, the geometry of the line relations,
-the lost-motion wrenches, and the arm angle (the seed's Fig. 3). Pure functions of a pose: radians
-in, items in the base frame (metres) out.
+the lost-motion wrenches, the arm angle (the seed's Fig. 3), the base and tool0 triads and the floor.
+Pure functions of a pose: radians in, items in the base frame (metres) out.
 """
 
 from __future__ import annotations
@@ -11,21 +11,24 @@ from collections.abc import Iterable
 import numpy as np
 from numpy.typing import ArrayLike
 
-from yumi_pin.arms import Arm
+from yumi_pin.arms import Arm, resolve
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.geometry import Line, LineRelation, meeting_point
 from yumi_pin.kinematics import State, as_state
 from yumi_pin.redundancy import arm_angle, arm_angle_geometry
 from yumi_pin.redundancy.arm_angles import convention_of
 from yumi_pin.singularities import Wrench
+from yumi_pin.validation import positive
 from yumi_pin.viz.scene import (
     AXIS_HALF_LENGTH,
     COLORS,
+    FLOOR_SPACING,
     UP,
     Item,
     arc_item,
     fmt_mm,
     label_item,
+    lines_item,
     on_line,
     plane_item,
     point_item,
@@ -34,7 +37,29 @@ from yumi_pin.viz.scene import (
     unit,
 )
 
-__all__ = ["arm_angle_items", "axis_items", "relation_items", "wrench_items"]
+__all__ = [
+    "arm_angle_items",
+    "axis_items",
+    "axis_names",
+    "floor_items",
+    "frame_items",
+    "reach",
+    "relation_color",
+    "relation_groups",
+    "relation_items",
+    "wrench_items",
+]
+
+_SAME = 1e-6  # m (and unit vectors): two relations draw the same point, line or plane
+
+
+def axis_names(arm: Arm | str | None = None) -> tuple[str, ...]:
+    """The labels of the joint axes of ``arm`` (default YuMi), in chain order: ``"L3 (axis 7)"``, the
+    arm's joint number and the maker's axis number (:attr:`yumi_pin.Joint.vendor_axis`; YuMi: ABB's),
+    or just ``"L3"`` on an arm whose maker numbers its axes along the chain (the iiwa)."""
+    arm = resolve(arm)
+    same = all(j.vendor_axis == j.number for j in arm.joints)
+    return tuple(f"L{j.number}" if same else f"L{j.number} (axis {j.vendor_axis})" for j in arm.joints)
 
 
 def axis_items(
@@ -44,7 +69,8 @@ def axis_items(
     *,
     arm: Arm | None = None,
 ) -> tuple[Item, ...]:
-    """The joint axes L1..Ln at ``q`` (radians) as long labelled segments.
+    """The joint axes L1..Ln at ``q`` (radians) as long segments (base frame, metres), labelled by
+    :func:`axis_names` at their far end.
 
     Axes in ``highlight`` (1-based) are drawn thick in ``COLORS["highlight"]``. Each segment runs
     ``AXIS_HALF_LENGTH`` either side of the foot of its common normal, and further to reach every
@@ -52,27 +78,78 @@ def axis_items(
     """
     chosen = set(highlight)
     extra = [np.asarray(p, dtype=float) for p in through]
+    state = as_state(q, arm)
+    names = axis_names(state.arm)
     out = []
-    for i, line in enumerate(as_state(q, arm).joint_axes, start=1):
+    for i, line in enumerate(state.joint_axes, start=1):
         on = [p for p in extra if on_line(line, p)]
         a, b = span(line, on, AXIS_HALF_LENGTH)
         lit = i in chosen
         color = COLORS["highlight"] if lit else COLORS["axis"]
         out.append(segment_item(f"axes/L{i}", a, b, color, 0.0035 if lit else 0.0015, 1.0 if lit else 0.7))
-        out.append(label_item(f"axes/L{i}_label", b + 0.02 * line.direction, f"L{i}", color))
+        out.append(
+            label_item(f"axes/L{i}_label", b + 0.02 * line.direction, names[i - 1], color, along=(a, b))
+        )
     return tuple(out)
 
 
-def relation_items(relations: list[LineRelation], lines: tuple[Line, ...]) -> tuple[Item, ...]:
-    """The points, planes and lines of each relation (:func:`yumi_pin.describe`), in the colour
-    ``COLORS["relation k"]``: common points and A, B as dots, planes of pencils and coplanar lines
-    as translucent squares, common lines, regulus transversals and the two lines of a five-line
-    condition as segments reaching the axes they meet. ``lines`` are the joint axes (L1..Ln)."""
-    out = []
+def _same_relation_geometry(a: LineRelation, b: LineRelation) -> bool:
+    if (set(a.points), set(a.planes), set(a.lines)) != (set(b.points), set(b.planes), set(b.lines)):
+        return False
+    if any(np.linalg.norm(a.points[n] - b.points[n]) > _SAME for n in a.points):
+        return False
+    for n in a.planes:
+        p, r = a.planes[n], b.planes[n]
+        if (
+            np.linalg.norm(np.cross(p.normal, r.normal)) > _SAME
+            or abs((r.point - p.point) @ p.normal) > _SAME
+        ):
+            return False
+    for n in a.lines:
+        p, r = a.lines[n], b.lines[n]
+        if np.linalg.norm(np.cross(p.direction, r.direction)) > _SAME or not on_line(p, r.point, _SAME):
+            return False
+    return True
+
+
+def relation_groups(relations: list[LineRelation]) -> list[tuple[int, ...]]:
+    """The relations (1-based numbers) grouped by what they draw. A relation whose points, planes and
+    lines are those of an earlier one (within 1e-6 m) is drawn once, with it: at B3b, where L5 = L7,
+    "L1, L2, L5, L6" and "L1, L2, L6, L7" are one regulus with the same transversals. A relation with
+    nothing to draw (a linear complex) is in no group. Groups are in the order of their first member,
+    whose colour they are drawn in (``COLORS["relation k"]``)."""
+    groups: list[list[int]] = []
     for k, rel in enumerate(relations, start=1):
-        color = COLORS[f"relation {(k - 1) % 4 + 1}"]
+        if not (rel.points or rel.planes or rel.lines):
+            continue
+        for g in groups:
+            if _same_relation_geometry(relations[g[0] - 1], rel):
+                g.append(k)
+                break
+        else:
+            groups.append([k])
+    return [tuple(g) for g in groups]
+
+
+def relation_color(k: int) -> int:
+    """The colour of relation ``k`` (1-based): ``COLORS["relation 1"]`` .. ``["relation 4"]``, cycling."""
+    return COLORS[f"relation {(k - 1) % 4 + 1}"]
+
+
+def relation_items(relations: list[LineRelation], lines: tuple[Line, ...]) -> tuple[Item, ...]:
+    """The points, planes and lines of each relation (:func:`yumi_pin.describe`), in the base frame
+    (metres), in the colour ``COLORS["relation k"]``: common points and A, B as dots, planes of
+    pencils and coplanar lines as translucent squares, common lines, regulus transversals and the two
+    lines of a five-line condition as segments reaching the axes they meet. ``lines`` are the joint
+    axes (L1..Ln). Relations that draw the same geometry (:func:`relation_groups`) are drawn once,
+    under the first one's number and in its colour."""
+    out = []
+    for group in relation_groups(relations):
+        k = group[0]
+        rel = relations[k - 1]
+        members = [lines[i - 1] for i in sorted({i for j in group for i in relations[j - 1].axes})]
+        color = relation_color(k)
         base = f"relations/{k}"
-        members = [lines[i - 1] for i in rel.axes]
         for name, p in rel.points.items():
             out.append(point_item(f"{base}/points/{name}", p, color, 0.012))
             out.append(label_item(f"{base}/points/{name}_label", p + 0.04 * UP, name, color))
@@ -87,7 +164,9 @@ def relation_items(relations: list[LineRelation], lines: tuple[Line, ...]) -> tu
             feet = [meeting_point(ln, m) for m in members]
             a, b = span(ln, [f for f in feet if f is not None], 0.15)
             out.append(segment_item(f"{base}/lines/{name}", a, b, color, 0.003))
-            out.append(label_item(f"{base}/lines/{name}_label", b + 0.02 * ln.direction, name, color))
+            out.append(
+                label_item(f"{base}/lines/{name}_label", b + 0.02 * ln.direction, name, color, along=(a, b))
+            )
     return tuple(out)
 
 
@@ -110,7 +189,9 @@ def wrench_items(wrenches: Iterable[Wrench], near: ArrayLike) -> tuple[Item, ...
         a, b = foot - 0.25 * w.axis.direction, foot + 0.25 * w.axis.direction
         out.append(segment_item(path, a, b, COLORS["wrench"], 0.0035))
         text = f"wrench {k}, pitch {fmt_mm(w.pitch)} mm"
-        out.append(label_item(f"{path}_label", b + 0.02 * w.axis.direction, text, COLORS["wrench"]))
+        out.append(
+            label_item(f"{path}_label", b + 0.02 * w.axis.direction, text, COLORS["wrench"], along=(a, b))
+        )
     return tuple(out)
 
 
@@ -152,7 +233,13 @@ def arm_angle_items(
         label_item("arm_angle/W_label", w + 0.04 * UP, "W (WCP)", COLORS["points"]),
         segment_item("arm_angle/SW", s - 0.1 * length * e, s + 1.15 * length * e, COLORS["points"], 0.002),
         segment_item("arm_angle/e_r", s, s + 0.15 * g.reference, COLORS["reference"], 0.003),
-        label_item("arm_angle/e_r_label", s + 0.17 * g.reference, "e_r", COLORS["reference"]),
+        label_item(
+            "arm_angle/e_r_label",
+            s + 0.17 * g.reference,
+            "e_r",
+            COLORS["reference"],
+            along=(s, s + 0.15 * g.reference),
+        ),
         Item(
             "arm_angle/reference_plane",
             "polygon",
@@ -211,3 +298,43 @@ def arm_angle_items(
             at = mid + radius * 1.25 * half - 0.06 * UP  # below psi's label: the two are often close
             out.append(label_item("arm_angle/seed/angle_label", at, text, COLORS["seed"]))
     return tuple(out)
+
+
+def frame_items(q: ArrayLike | State, length: float = 0.12, *, arm: Arm | None = None) -> tuple[Item, ...]:
+    """Triads of the base frame F0 and of the flange (the arm's tool link, ``tool0``) at ``q``
+    (radians): their x, y and z axes as segments in ``COLORS["x"]``, ``["y"]``, ``["z"]`` (red,
+    green, blue), ``length`` metres long at the base and half that at the flange, each triad
+    labelled with its frame's name (base frame, metres)."""
+    state = as_state(q, arm)
+    length = positive(length, "length", "metres")
+    out = []
+    for name, pose, size in (
+        ("base", np.eye(4), length),
+        (state.arm.tool_link, state.pose(state.arm.tool_link), 0.5 * length),
+    ):
+        origin, rot = pose[:3, 3], pose[:3, :3]
+        for k, axis in enumerate("xyz"):
+            out.append(
+                segment_item(f"frames/{name}/{axis}", origin, origin + size * rot[:, k], COLORS[axis], 0.003)
+            )
+        away = -(rot[:, 0] + rot[:, 1]) / math.sqrt(2)  # off the triad, between -x and -y
+        out.append(label_item(f"frames/{name}_label", origin + 0.6 * size * away, name, COLORS["points"]))
+    return tuple(out)
+
+
+def reach(arm: Arm | str | None = None) -> float:
+    """A bound (m) on the distance from the base origin to the flange of ``arm`` (default YuMi) over
+    all joint values: the sum over the DH rows of sqrt(a^2 + d^2) (YuMi: 0.962 m, the iiwa: 1.306 m)."""
+    return float(sum(math.hypot(r.a, r.d) for r in resolve(arm).dh))
+
+
+def floor_items(arm: Arm | str | None = None, spacing: float = FLOOR_SPACING) -> tuple[Item, ...]:
+    """The floor: a square grid of 1-pixel lines ``spacing`` metres apart in the plane z = 0 of the
+    base frame, centred on its origin, reaching :func:`reach` (rounded up to ``spacing``) from it
+    along x and y (YuMi: 1.0 m, the iiwa: 1.4 m), in ``COLORS["floor"]``."""
+    spacing = positive(spacing, "spacing", "metres")
+    n = math.ceil(reach(arm) / spacing - 1e-9)
+    ts = np.round(np.arange(-n, n + 1) * spacing, 9)  # 1.4, not 1.4000000000000001
+    half = float(ts[-1])
+    pairs = [((t, -half, 0.0), (t, half, 0.0)) for t in ts] + [((-half, t, 0.0), (half, t, 0.0)) for t in ts]
+    return (lines_item("floor/grid", pairs, COLORS["floor"]),)

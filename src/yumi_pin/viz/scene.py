@@ -19,6 +19,8 @@ from yumi_pin.singularities import Classification
 __all__ = [
     "AXIS_HALF_LENGTH",
     "COLORS",
+    "FAR",
+    "FLOOR_SPACING",
     "LABEL_HEIGHT",
     "UP",
     "Item",
@@ -27,6 +29,7 @@ __all__ = [
     "fmt_mm",
     "fmt_q",
     "label_item",
+    "lines_item",
     "on_line",
     "plane_item",
     "point_item",
@@ -49,11 +52,17 @@ COLORS: dict[str, int] = {
     "seed": 0x7B2CBF,  # the seed's arm angle phi
     "points": 0x222222,  # S, W
     "wrench": 0xE377C2,
+    "floor": 0x8FD3DC,  # the floor grid: a pale cyan nothing else in a scene has (the browser test finds it)
+    "x": 0xFF4040,  # the base and tool0 triads: x red, y green, z blue
+    "y": 0x33CC33,
+    "z": 0x3366FF,
 }
 
 AXIS_HALF_LENGTH = 0.3  # m each side of the foot of the common normal; longer where lines meet
-LABEL_HEIGHT = 0.045  # of the view: text about 2 % of the page height, whatever the distance
+LABEL_HEIGHT = 0.05  # a label's height over its distance from the camera: its letters about 2 % of the page
+FLOOR_SPACING = 0.1  # m between the floor grid's lines
 _MARGIN = 0.08  # m past the last point of interest on a line
+FAR = 5.0  # m from the base origin: segments are not stretched to points further out
 UP = np.array([0.0, 0.0, 1.0])  # the base frame's z: labels sit above their points
 
 
@@ -63,8 +72,12 @@ class Item:
 
     ``kind``: ``"segment"`` (``points`` = two ends, ``size`` = radius), ``"point"`` (one centre,
     ``size`` = radius), ``"polygon"`` (a flat convex polygon, or a fan about its first vertex;
-    ``opacity`` < 1 for planes), ``"label"`` (``text`` at one anchor, ``size`` = text height as a
-    fraction of the view: labels keep their size on screen when one zooms).
+    ``opacity`` < 1 for planes), ``"lines"`` (``points`` = pairs of ends of 1-pixel lines, e.g. the
+    floor grid), ``"label"`` (``text`` centred at one anchor, ``size`` = its height over its distance
+    from the camera: labels keep their size on screen when one zooms).
+    A label may carry ``along``, the two ends (base frame, metres) of the segment it names, its
+    preferred end last: :func:`yumi_pin.viz.layout.place_labels` slides it along them to keep it in
+    view and clear of other labels.
     ``path`` is its meshcat path below ``/yumi_pin`` (e.g. ``"axes/L3"``).
     """
 
@@ -75,18 +88,20 @@ class Item:
     size: float = 0.0
     opacity: float = 1.0
     text: str = ""
+    along: np.ndarray | None = None
 
 
 @dataclass(frozen=True, eq=False)
 class Scene:
     """A pose ``q`` (radians) of ``arm`` (default YuMi) to draw the arm at, the ``items`` around it, a
-    ``title`` and a ``caption`` (paragraphs of plain text), and a ``legend`` of (text, colour)."""
+    ``title`` and a ``caption`` (paragraphs of plain text), and a ``legend`` of (text, colours): each
+    entry a colour (0xRRGGBB) or a tuple of colours, each drawn by some item of the scene."""
 
     q: np.ndarray
     title: str
     caption: tuple[str, ...]
     items: tuple[Item, ...]
-    legend: tuple[tuple[str, int], ...] = ()
+    legend: tuple[tuple[str, int | tuple[int, ...]], ...] = ()
     classification: Classification | None = field(default=None, repr=False)
     view: np.ndarray | None = None  # direction from the scene towards the camera (default: the best of 12)
     zoom: float = 1.0  # > 1 brings the camera closer
@@ -108,8 +123,15 @@ def segment_item(path: str, a, b, color: int, radius: float, opacity: float = 1.
     return Item(path, "segment", np.array([a, b], dtype=float), color, radius, opacity)
 
 
-def label_item(path: str, at, text: str, color: int, height: float = LABEL_HEIGHT) -> Item:
-    return Item(path, "label", np.array([at], dtype=float), color, height, text=text)
+def label_item(path: str, at, text: str, color: int, height: float = LABEL_HEIGHT, along=None) -> Item:
+    """A label centred at ``at``; ``along``: the ends of the segment it names (see :class:`Item`)."""
+    along = None if along is None else np.array(along, dtype=float)
+    return Item(path, "label", np.array([at], dtype=float), color, height, text=text, along=along)
+
+
+def lines_item(path: str, pairs, color: int) -> Item:
+    """1-pixel lines: ``pairs`` is (k, 2, 3) or (2k, 3), the two ends of each line (metres)."""
+    return Item(path, "lines", np.asarray(pairs, dtype=float).reshape(-1, 3), color)
 
 
 def point_item(path: str, at, color: int, radius: float = 0.01) -> Item:
@@ -117,9 +139,11 @@ def point_item(path: str, at, color: int, radius: float = 0.01) -> Item:
 
 
 def span(line: Line, points: Iterable[np.ndarray], half: float) -> tuple[np.ndarray, np.ndarray]:
-    """Ends of a segment of ``line``: ``half`` either side of its point, stretched to cover the
-    feet of ``points`` on it (plus a margin)."""
-    ts = [-half, half] + [float((p - line.point) @ line.direction) for p in points]
+    """Ends of a segment of ``line`` (base frame, metres): ``half`` either side of its point,
+    stretched to cover the feet of ``points`` on it (plus a margin), except points more than
+    :data:`FAR` from the base origin (where nearly parallel lines meet: kilometres out)."""
+    near = [p for p in points if float(np.linalg.norm(p)) <= FAR]
+    ts = [-half, half] + [float((p - line.point) @ line.direction) for p in near]
     lo, hi = min(ts), max(ts)
     if lo < -half:
         lo -= _MARGIN

@@ -23,7 +23,7 @@ from yumi_pin.arms.catalogue import CaseCatalogue
 from yumi_pin.arms.dh import DHRow
 from yumi_pin.arms.parts import ArmAngleSpec, CoincidentAxes, Joint
 
-__all__ = ["ALPHA_DEG", "CASES_FILE", "IIWA", "LIMITS_DEG", "D", "catalogue"]
+__all__ = ["ALPHA_DEG", "CASES_FILE", "IIWA", "LIMITS_DEG", "REFERENCE_POSTURE_DEG", "D", "catalogue"]
 
 #: Link twists alpha_1..alpha_7 (deg).
 ALPHA_DEG: tuple[float, ...] = (-90.0, 90.0, 90.0, -90.0, -90.0, 90.0, 0.0)
@@ -57,6 +57,11 @@ _COMMENT = (
 )
 
 #: KUKA's LBR iiwa 14 R820.
+#: The reference posture (deg): the SRDF's ``reference`` state and the loaders' ``q0``. A regular pose
+#: with round values (singular-value ratio 0.125) with the elbow at a right angle and the hand in
+#: front of the base; q = 0, KUKA's zero position (the arm straight up), is singular.
+REFERENCE_POSTURE_DEG: tuple[float, ...] = (0.0, 45.0, 0.0, -90.0, 0.0, 45.0, 0.0)
+
 IIWA = Arm(
     name="iiwa",
     title="KUKA LBR iiwa 14 R820",
@@ -79,4 +84,6 @@ IIWA = Arm(
     urdf_name="lbr_iiwa14_r820",
     urdf_file="iiwa14.urdf",
     urdf_comment=_COMMENT,
+    reference_posture=tuple(math.radians(v) for v in REFERENCE_POSTURE_DEG),
+    srdf_file="iiwa14.srdf",
 )
