@@ -46,6 +46,7 @@ import numpy as np
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.arms.dh import exact_cos_sin
 from yumi_pin.immutable import read_only
+from yumi_pin.kinematics.model import memo
 from yumi_pin.tolerances import DISTANCE_FLOOR, RANK_RTOL
 
 __all__ = ["ScreenBound", "screen_bound"]
@@ -90,10 +91,10 @@ class ScreenBound:
 
 def screen_bound(arm: Arm | None = None) -> ScreenBound:
     """The :class:`ScreenBound` of ``arm`` (default YuMi), memoised on the arm."""
-    arm = resolve(arm)
-    cached = arm.__dict__.get("_screen_bound")
-    if cached is not None:
-        return cached
+    return memo(resolve(arm), "_screen_bound", _screen_bound)
+
+
+def _screen_bound(arm: Arm) -> ScreenBound:
     rows = arm.dh
     n, length = len(rows), arm.length
     point = np.array([0.0, 0.0, rows[0].d])
@@ -112,5 +113,4 @@ def screen_bound(arm: Arm | None = None) -> ScreenBound:
     bound = ScreenBound(
         point=point, length=length, eps=float(eps), m2=4 * math.sqrt(total), dh=dh, lip_global=lip_global
     )
-    arm.__dict__["_screen_bound"] = bound  # Arm is a frozen dataclass; its __dict__ holds its caches
     return bound

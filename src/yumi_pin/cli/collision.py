@@ -10,8 +10,8 @@ import json
 
 import numpy as np
 
-from yumi_pin.cli.args import accept_negative_numbers, add_arm, arm_of, parse_pose
-from yumi_pin.cli.joint_order import JointOrder, add_abb
+from yumi_pin.cli.args import add_arm, arm_of, parse_pose
+from yumi_pin.cli.joint_order import JointOrder, add_joint_values
 from yumi_pin.kinematics.collision import checked_pairs, self_collision
 from yumi_pin.kinematics.model import srdf_path
 
@@ -52,12 +52,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "collisions",
         help="the pairs of links whose collision shapes meet at a joint position (the SRDF's pairs)",
     )
-    accept_negative_numbers(p)
-    p.add_argument(
-        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
-    )
-    p.add_argument("--rad", action="store_true", help="joint values are in radians")
-    add_abb(p)
+    add_joint_values(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     add_arm(p)
     p.set_defaults(func=_cmd_collisions)

@@ -32,7 +32,7 @@ from yumi_pin.cli.inverse_output import (
     print_solutions,
     solution_report,
 )
-from yumi_pin.cli.joint_order import JointOrder, add_abb
+from yumi_pin.cli.joint_order import JointOrder, add_abb, add_joint_values
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.inverse import arm_angle_map, best_arm_angle, escape, ik
 from yumi_pin.inverse.rapid import RapidError, parse_jointtarget, parse_robtarget
@@ -303,12 +303,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "--clearance (deg, joint space) from the nearest singular pose, with the least joint motion "
         "(the seed's Section 4.3). Exit code 1 if it cannot be escaped.",
     )
-    accept_negative_numbers(p)
-    p.add_argument(
-        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
-    )
-    p.add_argument("--rad", action="store_true", help="joint values are in radians")
-    add_abb(p)
+    add_joint_values(p)
     p.add_argument("--jointtarget", metavar="TEXT", help="the joint position as a RAPID jointtarget")
     p.add_argument("--clearance", default="5", metavar="DEG", help="distance to reach (deg, default 5)")
     p.add_argument("--no-jump", action="store_true", help="do not look for another solution of the pose")

@@ -17,14 +17,13 @@ import numpy as np
 
 from yumi_pin.arms import YUMI
 from yumi_pin.cli.args import (
-    accept_negative_numbers,
     add_reference,
     fixed,
     parse_pose,
     parse_reference,
     reference_label,
 )
-from yumi_pin.cli.joint_order import JointOrder, add_abb
+from yumi_pin.cli.joint_order import JointOrder, add_joint_values
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.geometry import matrix_to_quaternion, matrix_to_rpy
 from yumi_pin.kinematics import State
@@ -147,12 +146,7 @@ def _cmd_arm_angle(args: argparse.Namespace) -> int:
 def add_commands(sub: argparse._SubParsersAction) -> None:
     """Register ``fk`` and ``arm-angle``."""
     p = sub.add_parser("fk", help="tool0 pose of a joint position")
-    accept_negative_numbers(p)
-    p.add_argument(
-        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
-    )
-    p.add_argument("--rad", action="store_true", help="joint values are in radians")
-    add_abb(p)
+    add_joint_values(p)
     add_reference(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_cmd_fk)
@@ -161,12 +155,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "arm-angle",
         help="arm angle (both conventions), algorithmic singularities, configuration label",
     )
-    accept_negative_numbers(p)
-    p.add_argument(
-        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
-    )
-    p.add_argument("--rad", action="store_true", help="joint values are in radians")
-    add_abb(p)
+    add_joint_values(p)
     p.add_argument(
         "--convention",
         choices=[*(str(c) for c in CONVENTIONS), "both"],

@@ -7,10 +7,10 @@ import json
 
 import numpy as np
 
-from yumi_pin.cli.args import UsageError, accept_negative_numbers, add_arm, add_tol, arm_of, fixed, parse_pose
+from yumi_pin.cli.args import UsageError, add_arm, add_tol, arm_of, fixed, parse_pose
 from yumi_pin.cli.batch import add_batch_options, classify_file
 from yumi_pin.cli.batch_output import FORMATS
-from yumi_pin.cli.joint_order import JointOrder, add_abb
+from yumi_pin.cli.joint_order import JointOrder, add_joint_values
 from yumi_pin.seed import tables
 from yumi_pin.singularities import Classification, classify
 
@@ -119,14 +119,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 def add_classify(sub: argparse._SubParsersAction) -> None:
     """Register ``classify``."""
     p = sub.add_parser("classify", help="kinematic singularity classification (the seed's cases) of poses")
-    accept_negative_numbers(p)
-    p.add_argument(
-        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
-    )
-    p.add_argument("--rad", action="store_true", help="joint values (also in --file) are in radians")
-    add_abb(
+    add_joint_values(
         p,
-        "joint values typed, and a plain .npy --file, are in ABB's order: axes 1..6 then axis 7 "
+        rad_help="joint values (also in --file) are in radians",
+        abb_help="joint values typed, and a plain .npy --file, are in ABB's order: axes 1..6 then axis 7 "
         "(rax_1..rax_6, eax_a), i.e. YuMi's q1 q2 q4 q5 q6 q7 q3 (a .csv header or .npy field names "
         "rax_1..rax_6, eax_a say so themselves); joint values are printed in that order too (joint "
         "numbers in circuits stay the seed's)",

@@ -34,6 +34,7 @@ import numpy as np
 from yumi_pin.arms import Arm
 from yumi_pin.arms.dh import DHRow, dh_transform
 from yumi_pin.geometry import Line, closest_points
+from yumi_pin.kinematics.model import memo
 
 __all__ = ["BRANCHES", "Structure", "Target", "evaluate", "psi_of", "structure", "target"]
 
@@ -113,12 +114,13 @@ class Structure:
 
 
 def structure(arm: Arm) -> Structure:
-    """The :class:`Structure` of ``arm``; ``ValueError`` naming what is missing if its geometry is not
-    YuMi's kind (7 revolute joints, axes 1-3 and 5-7 meeting through joints 2 and 6, no offset after
-    joint 7, the arm angle's shoulder point on axis 1 and its elbow axis 4)."""
-    known = arm.__dict__.get("_ik_structure")
-    if known is not None:
-        return known
+    """The :class:`Structure` of ``arm`` (memoised on the arm); ``ValueError`` naming what is missing
+    if its geometry is not YuMi's kind (7 revolute joints, axes 1-3 and 5-7 meeting through joints 2
+    and 6, no offset after joint 7, the arm angle's shoulder point on axis 1 and its elbow axis 4)."""
+    return memo(arm, "_ik_structure", _structure)
+
+
+def _structure(arm: Arm) -> Structure:
     why = f"the closed-form IK needs YuMi's kind of arm; the arm {arm.name!r}"
     if arm.nq != 7:
         raise ValueError(f"{why} has {arm.nq} joints, not 7")
@@ -139,7 +141,6 @@ def structure(arm: Arm) -> Structure:
         elbow_axis=4,
         reach=abs(rows[0].a) + sum(abs(r.d) + abs(r.a) for r in rows[1:6]),
     )
-    arm.__dict__["_ik_structure"] = value  # a memo on a frozen value, as kinematics.arm_model keeps
     return value
 
 
