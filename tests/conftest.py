@@ -121,3 +121,22 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
         terminalreporter.write_line(
             f"YUMI_PIN_NO_SKIPS is set and {len(skipped)} test(s) skipped: {names}", red=True
         )
+
+
+def run_main(argv: list[str], cwd=None) -> tuple[int, str, str]:
+    """``yumi_pin.cli.main(argv)`` in this process, in folder ``cwd`` (default: where we are; a
+    temporary folder keeps a fuzzed output name out of the checkout): exit code, stdout, stderr.
+    The CLI fuzz tests share it."""
+    import contextlib
+    import io
+
+    from yumi_pin.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    with (
+        contextlib.chdir(cwd if cwd is not None else os.getcwd()),
+        contextlib.redirect_stdout(out),
+        contextlib.redirect_stderr(err),
+    ):
+        code = main(argv)
+    return code, out.getvalue(), err.getvalue()

@@ -5,12 +5,10 @@ one-line errors, and fuzzing of the flag and the header."""
 from __future__ import annotations
 
 import argparse
-import contextlib
 import csv
 import io
 import json
 import math
-import os
 import subprocess
 import sys
 
@@ -19,7 +17,7 @@ import pytest
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
-from conftest import option_lists
+from conftest import option_lists, run_main
 from yumi_pin import YUMI, from_abb, parse_jointtarget, to_abb
 from yumi_pin.cli import main
 from yumi_pin.cli.app import build_parser
@@ -418,22 +416,13 @@ OPTIONS = [["--abb"], ["--rad"], ["--json"], ["--arm", st.sampled_from(["yumi", 
 
 
 def _fuzz(argv: list[str], cwd=None) -> tuple[int, str]:
-    out, err = io.StringIO(), io.StringIO()
-    here = os.getcwd()
-    if cwd is not None:
-        os.chdir(cwd)
-    try:
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            code = main(argv)
-    finally:
-        os.chdir(here)
-    text = err.getvalue()
+    code, out, text = run_main(argv, cwd)
     assert code in (0, 1, 2) and "Traceback" not in text, (argv, code, text)
     if code == 2:
         assert text.count("\n") == 1 and ": error: " in text, (argv, text)
     else:
         assert text == "", (argv, text)
-    return code, out.getvalue()
+    return code, out
 
 
 @FUZZ

@@ -2,12 +2,9 @@
 
 from __future__ import annotations
 
-import contextlib
 import csv
-import io
 import json
 import math
-import os
 
 import numpy as np
 import pytest
@@ -15,7 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin as y
-from conftest import option_lists
+from conftest import option_lists, run_main
 from yumi_pin.cli import main, poses
 from yumi_pin.seed import paper_example, paper_examples
 
@@ -258,15 +255,7 @@ PATH_OPTIONS = [
 
 
 def _fuzz(argv: list[str], cwd) -> None:
-    out, err = io.StringIO(), io.StringIO()
-    here = os.getcwd()
-    os.chdir(cwd)
-    try:
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            code = main(argv)
-    finally:
-        os.chdir(here)
-    text = err.getvalue()
+    code, _, text = run_main(argv, cwd)
     assert code in (0, 1, 2) and "Traceback" not in text, (argv, code, text)
     if code == 2:
         assert text.count("\n") == 1 and ": error: " in text, (argv, text)

@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-import contextlib
-import io
 import json
 
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from conftest import option_lists
+from conftest import option_lists, run_main
 from yumi_pin import YUMI, self_collision
 from yumi_pin.cli import main
 from yumi_pin.kinematics.collision import checked_pairs
@@ -63,12 +61,9 @@ OPTIONS = [["--rad"], ["--abb"], ["--json"], ["--arm", st.sampled_from(["yumi", 
 @FUZZ
 @given(q=st.lists(number, max_size=9), rest=option_lists(OPTIONS, junk, max_clauses=3))
 def test_fuzz_collisions(q, rest):
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        code = main(["collisions", *rest, "--", *q] if q else ["collisions", *rest])
-    text = err.getvalue()
+    code, out, text = run_main(["collisions", *rest, "--", *q] if q else ["collisions", *rest])
     assert code in (0, 2) and "Traceback" not in text, (q, rest, code, text)
     if code == 2:
         assert text.count("\n") == 1 and ": error: " in text, (q, rest, text)
     elif "--json" in rest:
-        json.loads(out.getvalue())
+        json.loads(out)

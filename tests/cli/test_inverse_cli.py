@@ -3,18 +3,16 @@ what they print, their exit codes, and one-line usage errors for every mistake; 
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
-import io
 import json
 import math
-import os
 
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
+from conftest import run_main
 from yumi_pin import arm_angle, config_label, fk, matrix_to_rpy, parse_jointtarget, parse_robtarget
 from yumi_pin.cli import main
 from yumi_pin.geometry import matrix_to_quaternion
@@ -554,15 +552,7 @@ def fuzz_dir(tmp_path_factory):
 
 
 def _fuzz(argv: list[str], cwd) -> None:
-    out, err = io.StringIO(), io.StringIO()
-    here = os.getcwd()
-    os.chdir(cwd)  # any file a drawn --plot name writes lands in a temporary folder
-    try:
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            code = main(argv)
-    finally:
-        os.chdir(here)
-    text = err.getvalue()
+    code, out, text = run_main(argv, cwd)  # cwd: a drawn --plot name writes into a temporary folder
     assert isinstance(code, int) and code in (0, 1, 2), (argv, code, text)
     assert "Traceback" not in text, (argv, text)
     if code == 2:
@@ -570,7 +560,7 @@ def _fuzz(argv: list[str], cwd) -> None:
     else:
         assert all(line.startswith("wrote ") for line in text.splitlines()), (argv, text)
         if "--json" in argv:
-            strict_json(out.getvalue())
+            strict_json(out)
 
 
 POSE_OPTIONS = {

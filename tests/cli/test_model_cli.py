@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import contextlib
-import io
 import tempfile
 import xml.etree.ElementTree as ET
 
@@ -11,7 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from conftest import option_lists
+from conftest import option_lists, run_main
 from yumi_pin import IIWA, YUMI, srdf_string
 from yumi_pin.cli import main
 from yumi_pin.kinematics.model import srdf_path, urdf_path
@@ -85,17 +83,10 @@ OPTIONS = [
 @FUZZ
 @given(command=st.sampled_from(["srdf", "mjcf"]), rest=option_lists(OPTIONS, junk))
 def test_fuzz_srdf_and_mjcf(command, rest):
-    out, err = io.StringIO(), io.StringIO()
-    with (
-        tempfile.TemporaryDirectory() as here,
-        contextlib.chdir(here),  # a junk -o lands here, not in the checkout
-        contextlib.redirect_stdout(out),
-        contextlib.redirect_stderr(err),
-    ):
-        code = main([command, *rest])
-    text = err.getvalue()
+    with tempfile.TemporaryDirectory() as here:  # a junk -o lands here, not in the checkout
+        code, out, text = run_main([command, *rest], here)
     assert code in (0, 2) and "Traceback" not in text, (rest, code, text)
     if code == 2:
         assert text.count("\n") == 1 and ": error: " in text, (rest, text)
     else:
-        assert out.getvalue().startswith(("<?xml", "<mujoco")) or text.startswith("wrote "), rest
+        assert out.startswith(("<?xml", "<mujoco")) or text.startswith("wrote "), rest
