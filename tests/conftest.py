@@ -123,6 +123,14 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
         )
 
 
+def warnings_only(text: str) -> bool:
+    """Whether ``text`` (what a command wrote on stderr and exited 0 or 1) holds only warning lines,
+    ``yumi-pin CMD: warning: ...`` (a pose outside the joint limits), and no error or traceback."""
+    import re
+
+    return all(re.match(r"yumi-pin [\w-]+: warning: \S", line) for line in text.splitlines())
+
+
 def run_main(argv: list[str], cwd=None) -> tuple[int, str, str]:
     """``yumi_pin.cli.main(argv)`` in this process, in folder ``cwd`` (default: where we are; a
     temporary folder keeps a fuzzed output name out of the checkout): exit code, stdout, stderr.

@@ -122,3 +122,8 @@ def test_seed_audit_and_readme_comparison_match_the_code():
 def test_other_arms_page_matches_the_code():
     pytest.importorskip("example_robot_data")  # the robots extra; .ci/run installs it
     assert _page_module("other_arms_page").stale() == []
+
+
+def test_reliability_page_matches_the_code_and_the_last_long_run():
+    # the bounds from the code's constants, the long run's figures from benchmarks/results/fuzz.json
+    assert _page_module("reliability_page").stale() == []

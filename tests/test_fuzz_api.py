@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 import yumi_pin
 from yumi_pin import YUMI, Arm, State
 from yumi_pin.arms import resolve
+from yumi_pin.tolerances import MAX_TOL
 
 FUZZ = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
@@ -71,9 +72,13 @@ def test_classify_tolerance_is_checked(tol):
     try:
         result = yumi_pin.classify(q, tol=tol)
     except ValueError as exc:
-        assert "tol must be a non-negative number of radians" in str(exc)
+        message = str(exc)
+        assert "tol must be a non-negative number of radians" in message or (
+            "the tolerance must be at most" in message and float(tol) > MAX_TOL
+        ), message
         return
     expected = yumi_pin.TOL if tol is None else float(tol)
+    assert expected <= MAX_TOL
     assert result.tol == expected
     assert result.singular == (expected >= result.distance)  # Fig. 4 is 50 deg from a singular pose
 

@@ -26,9 +26,14 @@ __all__ = [
     "IK_ROOT_TOL",
     "LOCKED_RATE",
     "MAX_STEP",
+    "MAX_TOL",
+    "MINOR_ZERO",
     "MODEL_MATCH_TOL",
+    "MOVE_MAX_STEPS",
+    "MOVE_MAX_STEP_FLOOR",
     "MOVE_MIN_STEP",
     "MOVE_TOL",
+    "MOVE_TOL_FLOOR",
     "NEAR_CIRCUIT_GAIN",
     "NULL_SPACE_RTOL",
     "PROJECTION_STEP_TOL",
@@ -58,6 +63,16 @@ TOL_DEG: float = 0.3
 #: examples to 0.01 deg, and two of them (B4c 0.233 deg from any singular pose, A1c 0.257 deg from
 #: the pose where L2 = L7 holds) lie beyond 0.2 deg.
 TOL: float = math.radians(TOL_DEG)
+
+#: The largest classification tolerance taken (rad; 180 deg). The nearest-pose solves are local, so
+#: a wider one means nothing, and the batch engine's certified bound grows as exp(tol) (1e10
+#: overflowed it).
+MAX_TOL: float = math.pi
+
+#: Configuration labels: a minor ``det J_-k`` (of the dimensionless screws) below this in size has
+#: sign 0, as ``sign q2`` of q2 = 0 is 0. An exactly zero minor comes out of rounding as +-1e-17 or
+#: so, and its sign then flipped with a turn of q1 (360 deg: the same pose).
+MINOR_ZERO: float = 1e-12
 
 #: A joint-space distance (rad) below this is zero: an exactly singular pose is singular at any
 #: tolerance, ``tol=0`` included (its distance to itself comes out ~1e-16, not 0).
@@ -153,6 +168,15 @@ WRIST_GUARD: float = 1e-6
 MOVE_TOL: float = 1e-12
 #: See :data:`MOVE_TOL`.
 MOVE_MIN_STEP: float = 1e-7
+#: :func:`yumi_pin.move_arm_angle`'s bounds: ``max_step`` is at least this (rad; 0.0057 deg), ``tol``
+#: at least :data:`MOVE_TOL_FLOOR` (a pose cannot be corrected below rounding), and it gives up
+#: after :data:`MOVE_MAX_STEPS` steps (taken or halved), saying how far it got. At the floor a
+#: change of 0.1 rad takes 1,000 steps; each is about 1 ms, so no call runs much past 2 s.
+MOVE_MAX_STEP_FLOOR: float = 1e-4
+#: See :data:`MOVE_MAX_STEP_FLOOR`.
+MOVE_TOL_FLOOR: float = 1e-15
+#: See :data:`MOVE_MAX_STEP_FLOOR`.
+MOVE_MAX_STEPS: int = 2_000
 #: Within this (rad, or rad/rad) of zero, the shoulder or wrist joint, ``h4 . e_r``, or the arm-angle
 #: rate is named as the reason :func:`yumi_pin.move_arm_angle` stopped.
 STUCK_REASON_TOL: float = 1e-2

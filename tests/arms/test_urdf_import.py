@@ -366,7 +366,7 @@ def test_arms_not_from_urdf_have_identity_poses(rng):
 def test_missing_file_directory_empty_and_not_a_robot(tmp_path):
     with pytest.raises(URDFImportError, match=r"nope\.urdf: no such file"):
         Arm.from_urdf(tmp_path / "nope.urdf")
-    with pytest.raises(URDFImportError, match="a directory"):
+    with pytest.raises(URDFImportError, match="is a folder, not a file"):
         Arm.from_urdf(tmp_path)
     with pytest.raises(URDFImportError, match="the file is empty"):
         Arm.from_urdf(write(tmp_path, "  \n"))

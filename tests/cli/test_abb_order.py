@@ -17,7 +17,7 @@ import pytest
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
-from conftest import option_lists, run_main
+from conftest import option_lists, run_main, warnings_only
 from yumi_pin import YUMI, from_abb, parse_jointtarget, to_abb
 from yumi_pin.cli import main
 from yumi_pin.cli.app import build_parser
@@ -349,7 +349,7 @@ def test_bad_npy_files(capsys, tmp_path):
         (np.zeros(2, dtype=[("rax_1", "f8"), ("q2", "f8")]), "names both q1..q7"),
         (np.zeros(2, dtype=[(n, "c16") for n in ABB]), "field 'rax_1' holds complex128, not one real number"),
         (np.zeros(2, dtype=[("a", "f8")]), "the array's fields must name q1..q7 (the seed's order) or"),
-        (np.zeros((2, 7)) * 1j, "expected an n x 7 array of joint values in degrees, got complex128"),
+        (np.zeros((2, 7)) * 1j, "the array holds complex numbers (complex128), not real numbers"),
         (np.zeros(2, dtype=[(n, "f8") for n in (f"q{i}" for i in range(1, 8))]), "--abb says ABB's order"),
     ]
     for data, message in cases:
@@ -421,7 +421,7 @@ def _fuzz(argv: list[str], cwd=None) -> tuple[int, str]:
     if code == 2:
         assert text.count("\n") == 1 and ": error: " in text, (argv, text)
     else:
-        assert text == "", (argv, text)
+        assert warnings_only(text), (argv, text)
     return code, out
 
 

@@ -12,7 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin as y
-from conftest import option_lists, run_main
+from conftest import option_lists, run_main, warnings_only
 from yumi_pin.cli import main, poses
 from yumi_pin.seed import paper_example, paper_examples
 
@@ -260,7 +260,7 @@ def _fuzz(argv: list[str], cwd) -> None:
     if code == 2:
         assert text.count("\n") == 1 and ": error: " in text, (argv, text)
     else:
-        assert text == "", (argv, text)
+        assert warnings_only(text), (argv, text)
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,7 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from conftest import run_main
+from conftest import run_main, warnings_only
 from yumi_pin import arm_angle, config_label, fk, matrix_to_rpy, parse_jointtarget, parse_robtarget
 from yumi_pin.cli import main
 from yumi_pin.geometry import matrix_to_quaternion
@@ -349,9 +349,9 @@ def test_ik_json_is_strict_when_a_distance_is_not_found(capsys, monkeypatch):
 def test_text_output_has_no_negative_zero(capsys):
     code, out, _ = run(capsys, "escape", "-1e-136", *map(str, Q_DEG[1:]))
     assert code == 0 and "-0.0000" not in out and "    0.0000" in out
-    # nor an overflow warning, nor -inf, for an absurd joint value (found by the fuzz below)
+    # an absurd joint value (found by the fuzz below; it once printed -inf) is refused up front
     code, out, err = run(capsys, "escape", "--no-jump", "0", "-2e307", "0", "0", "81", "81", "0")
-    assert code in (0, 1) and err == "" and "-inf" not in out and "  -19999999999" in out
+    assert code == 2 and out == "" and "q2 = -2e+307 degrees is beyond +-5.73e+07 degrees" in err
 
 
 # ---- usage errors -----------------------------------------------------------------------------------
@@ -558,7 +558,8 @@ def _fuzz(argv: list[str], cwd) -> None:
     if code == 2:
         assert text.count("\n") == 1 and text.endswith("\n") and ": error: " in text, (argv, text)
     else:
-        assert all(line.startswith("wrote ") for line in text.splitlines()), (argv, text)
+        others = [line for line in text.splitlines() if not line.startswith("wrote ")]
+        assert warnings_only("\n".join(others)), (argv, text)
         if "--json" in argv:
             strict_json(out)
 

@@ -100,7 +100,7 @@ def test_unknown_frame_is_a_clear_error():
         ([0, 0, "x", 0, 0, 0, 0], "7 numbers"),
         ([0, 0, 0, np.nan, 0, 0, 0], "finite numbers, got q4=nan"),
         ([0, np.inf, 0, 0, 0, 0, -np.inf], "q2=inf, q7=-inf"),
-        (None, "got an array of shape ()"),
+        (None, "got None"),
     ],
 )
 def test_bad_poses_raise_value_error(bad, message):

@@ -157,7 +157,7 @@ def test_the_self_motion_needs_seven_joints():
     for fn in (self_motion, arm_angle_rate):
         with pytest.raises(ValueError, match=r"needs a 7-joint arm.*'six' has 6"):
             fn(np.zeros(6), arm=six)
-    with pytest.raises(ValueError, match="tol must be a positive number"):
+    with pytest.raises(ValueError, match="tol must be a finite number of at least 1e-15"):
         move_arm_angle(np.radians([20.0] * 7), 0.1, tol=0)
     with pytest.raises(ValueError, match="arm-angle change must be a finite number"):
         move_arm_angle(np.radians([20.0] * 7), "0.1")

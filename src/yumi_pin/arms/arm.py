@@ -31,7 +31,7 @@ from yumi_pin.arms.parts import (
 )
 from yumi_pin.errors import UnknownFrameError
 from yumi_pin.immutable import read_only
-from yumi_pin.validation import joint_vector, non_negative
+from yumi_pin.validation import joint_stack, joint_vector, non_negative
 
 __all__ = ["Arm", "ArmAngleSpec", "CoincidentAxes", "Joint"]
 
@@ -160,6 +160,12 @@ class Arm:
         arr = self.joint_vector(q)
         tol = non_negative(tol, "tol", "radians")
         return bool(np.all(arr >= self.lower - tol) and np.all(arr <= self.upper + tol))
+
+    def outside_limits(self, q: ArrayLike) -> np.ndarray:
+        """How far each joint value of ``q`` (rad; (n,), or an (N, n) stack) lies beyond its limit
+        (rad, same shape): positive above the upper limit, negative below the lower, 0 within."""
+        arr = self.joint_vector(q) if np.ndim(q) == 1 else joint_stack(q, self.nq)
+        return np.maximum(arr - self.upper, 0.0) - np.maximum(self.lower - arr, 0.0)
 
     @property
     def has_config_labels(self) -> bool:

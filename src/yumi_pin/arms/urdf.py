@@ -36,6 +36,7 @@ import pinocchio as pin
 from yumi_pin.arms.arm import Arm
 from yumi_pin.arms.dh import dh_head, dh_tail, exact_cos_sin
 from yumi_pin.arms.registry import resolve
+from yumi_pin.files import output_file
 
 __all__ = ["urdf_string", "write_urdf"]
 
@@ -281,8 +282,14 @@ def urdf_string(arm: Arm | str | None = None) -> str:
 
 
 def write_urdf(path: str | Path, arm: Arm | str | None = None) -> Path:
-    """Write :func:`urdf_string` of ``arm`` to ``path`` (parent folders are created); return the path."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(urdf_string(arm), encoding="utf-8")
+    """Write :func:`urdf_string` of ``arm`` to ``path`` (parent folders are created); return the path.
+    ``ValueError`` naming the problem for a path that cannot be written
+    (:func:`yumi_pin.files.output_file`)."""
+    path = output_file(path, "URDF", parents=True)
+    text = urdf_string(arm)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise ValueError(f"cannot write {path}: {exc.strerror or exc}") from None
     return path

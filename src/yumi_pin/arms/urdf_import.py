@@ -40,6 +40,7 @@ import pinocchio as pin
 from yumi_pin.arms.arm import Arm
 from yumi_pin.arms.dh import DHRow, dh_frames
 from yumi_pin.arms.parts import VELOCITY_PLACEHOLDER
+from yumi_pin.files import input_file
 
 __all__ = ["URDFImportError", "arm_from_urdf"]
 
@@ -65,15 +66,14 @@ def _local(tag: object) -> str:
 
 
 def _read(path: Path) -> ET.Element:
-    """The file's XML root, or an error naming the file (and the line of malformed XML)."""
+    """The file's XML root, or an error naming the file (and the line of malformed XML). ``path``
+    has passed :func:`yumi_pin.files.input_file`."""
     try:
-        folder = path.is_dir()
-        data = b"" if folder else path.read_bytes()
-    except (OSError, ValueError) as exc:
-        what = "no such file" if isinstance(exc, FileNotFoundError) else f"cannot be read ({exc})"
-        raise URDFImportError(f"{path}: {what}") from None
-    if folder or not data.strip():
-        raise URDFImportError(f"{path}: {'a directory, not a URDF file' if folder else 'the file is empty'}")
+        data = path.read_bytes()
+    except OSError as exc:  # changed since the check
+        raise URDFImportError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    if not data.strip():
+        raise URDFImportError(f"{path}: the file is empty")
     try:
         root = ET.fromstring(data)
     except ET.ParseError as exc:
@@ -340,9 +340,9 @@ def arm_from_urdf(
     :class:`URDFImportError` (a ``ValueError``) naming the file and the problem.
     """
     try:
-        path = Path(path)
-    except TypeError:
-        raise URDFImportError(f"a URDF path must be a str or os.PathLike, got {path!r}") from None
+        path = input_file(path, "URDF")
+    except ValueError as exc:
+        raise URDFImportError(str(exc)) from None
     where, root = str(path), _read(path)
     model = _parse(path)
     links, above, below = _tree(root)

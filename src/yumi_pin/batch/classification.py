@@ -25,6 +25,7 @@ from yumi_pin.batch.screening import clearance, pose_stack, screen
 from yumi_pin.batch.vectorised import verdicts as vectorised_verdicts
 from yumi_pin.batch.verdicts import Verdict, reference_verdicts
 from yumi_pin.singularities.classification import tolerance
+from yumi_pin.validation import callback
 
 __all__ = ["ANALYSIS_CHUNK", "BatchClassification", "analyse", "circuit_slots", "classify_batch"]
 
@@ -65,7 +66,8 @@ class BatchClassification:
       NaN rows likewise;
     - ``clearance`` (N,): a certified lower bound (rad) of the distance to any singular pose
       (:func:`yumi_pin.batch.clearance`);
-    - ``tol`` (rad), ``arm``, ``case_names``.
+    - ``tol`` (rad), ``arm``, ``case_names``; ``within_limits`` (N,), a property: each pose within
+      the arm's joint limits.
     """
 
     q: np.ndarray
@@ -104,6 +106,11 @@ class BatchClassification:
         return len(self.q)
 
     @property
+    def within_limits(self) -> np.ndarray:
+        """(N,) bool: whether each pose of :attr:`q` is within the arm's joint limits."""
+        return np.all((self.q >= self.arm.lower) & (self.q <= self.arm.upper), axis=1)
+
+    @property
     def case_names(self) -> tuple[str, ...]:
         """The arm's case labels in catalogue order (bit i of ``cases`` is ``case_names[i]``)."""
         return () if self.arm.cases is None else tuple(self.arm.cases.names)
@@ -131,6 +138,7 @@ class BatchClassification:
         nearest = self.nearest[i]
         return {
             "q": self.q[i].tolist(),
+            "within_limits": bool(self.within_limits[i]),
             "flagged": bool(self.flagged[i]),
             "rank": int(self.rank[i]),
             "singular": bool(self.singular[i]),
@@ -295,6 +303,7 @@ def classify_batch(
     t = tolerance(tol, tol_deg)
     n_workers = _workers(workers)
     _method(method)
+    progress = callback(progress)
     stack, _ = pose_stack(q, arm)
     n = len(stack)
     flagged = screen(stack, tol=t, arm=arm, engine=engine, chunk=chunk) if n else np.zeros(0, bool)

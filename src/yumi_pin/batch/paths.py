@@ -27,7 +27,7 @@ from yumi_pin.redundancy.stacked import stacked_arm_angle
 from yumi_pin.singularities import ALGORITHMIC_NAMES, algorithmic_singularities
 from yumi_pin.singularities.classification import tolerance
 from yumi_pin.singularities.config_labels import stacked_config_labels
-from yumi_pin.validation import non_negative
+from yumi_pin.validation import non_negative, real_array
 
 __all__ = ["ARM_ANGLE_JUMP", "PathReport", "Segment", "check_path"]
 
@@ -132,6 +132,7 @@ class PathReport:
             "sample": i,
             "t": float(self.t[i]),
             "q_deg": np.degrees(c.q[i]).tolist(),
+            "within_limits": bool(c.within_limits[i]),
             "singular": bool(c.singular[i]),
             "cases": list(c.case_labels(i)),
             "rank": int(c.rank[i]),
@@ -155,6 +156,7 @@ class PathReport:
             "arm_angle_jumps": [s.to_dict(self.t) for s in self.arm_angle_jumps],
             "uncertified_steps": [list(p) for p in self.uncertified],
             "min_margin_deg": math.degrees(float(np.min(self.margins))) if len(self) else None,
+            "within_limits": bool(np.all(self.classification.within_limits)),
         }
         if samples:
             out["sample_by_sample"] = [self.sample(i) for i in range(len(self))]
@@ -175,7 +177,7 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
 def _times(t: ArrayLike | None, n: int) -> tuple[np.ndarray, bool]:
     if t is None:
         return np.arange(n, dtype=float), False
-    arr = np.asarray(t, dtype=float)
+    arr = real_array(t, "t", "real numbers (seconds)")
     if arr.shape != (n,):
         raise ValueError(f"t must have one time per sample ({n}), got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):

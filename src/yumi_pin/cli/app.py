@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from yumi_pin import __version__
 from yumi_pin.cli import atlas, batch, collision, inverse, kinematics, model, rank, singularities, viz
 from yumi_pin.cli.args import Parser, UsageError, one_line
+from yumi_pin.cli.limits import flush_warnings
 
 __all__ = ["build_parser", "main"]
 
@@ -53,9 +54,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(exc.code or 0)
     if args.command is None:
         parser.print_help()
+        print("yumi-pin: error: give a command (the list above; yumi-pin COMMAND --help)", file=sys.stderr)
         return 2
+    args.warnings = []  # warnings are printed when the command has not failed (cli.limits.warn)
     try:
-        return args.func(args)
+        code = args.func(args)
+        flush_warnings(args)
+        return code
     except UsageError as exc:
         print(f"yumi-pin {args.command}: error: {one_line(str(exc))}", file=sys.stderr)
         return 2

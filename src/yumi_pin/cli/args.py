@@ -16,8 +16,10 @@ from pathlib import Path
 import numpy as np
 
 from yumi_pin.arms import ARMS, YUMI, Arm
+from yumi_pin.files import output_file
 from yumi_pin.redundancy import REFERENCES
 from yumi_pin.tolerances import TOL_DEG
+from yumi_pin.validation import MAX_JOINT
 
 __all__ = [
     "Parser",
@@ -41,8 +43,9 @@ class UsageError(Exception):
     """A mistake in what the user typed: reported in one line, exit code 2."""
 
 
-#: Control characters (a typed newline, tab, NUL ...) shown escaped, so an error stays one line.
-_CONTROL = {c: repr(chr(c))[1:-1] for c in [*range(32), 127]}
+#: Control characters (a typed newline, tab, NUL, the C1 controls such as NEL U+0085, the line and
+#: paragraph separators) shown escaped, so an error stays one line however it is read.
+_CONTROL = {c: ascii(chr(c))[1:-1] for c in [*range(32), *range(127, 160), 0x2028, 0x2029]}
 
 
 def one_line(text: str) -> str:
@@ -80,12 +83,30 @@ def parse_pose(values: Sequence[str], radians: bool, arm: Arm = YUMI, abb: bool 
         bad = [f"{name}={v}" for name, v in zip(names, numbers, strict=True) if not math.isfinite(v)]
         if bad:
             raise UsageError(f"a pose must be {n} finite numbers, got {', '.join(bad)}")
+    for name, v in zip(names, numbers, strict=True):
+        if math.isfinite(v) and abs(v) > joint_bound(radians):
+            raise UsageError(too_large(name, v, radians))
+    if abb:
         numbers = read_abb(np.array(numbers), arm).tolist()
     q = np.array(numbers) if radians else np.radians(numbers)
     try:
         return arm.joint_vector(q)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
+
+
+def joint_bound(radians: bool) -> float:
+    """The largest joint value taken (:data:`yumi_pin.validation.MAX_JOINT`), in radians or degrees."""
+    return MAX_JOINT if radians else math.degrees(MAX_JOINT)
+
+
+def too_large(name: str, value: float, radians: bool) -> str:
+    """What is wrong with a joint value beyond :func:`joint_bound`, in the unit it was typed in."""
+    unit = "radians" if radians else "degrees"
+    return (
+        f"{name} = {value:g} {unit} is beyond +-{joint_bound(radians):.3g} {unit}, where a float no longer "
+        "resolves an angle (wrap it into one turn)"
+    )
 
 
 def parse_reference(text: str) -> str | np.ndarray:
@@ -126,8 +147,9 @@ def accept_negative_numbers(parser: argparse.ArgumentParser) -> None:
         parser._negative_number_matcher = _NEGATIVE_NUMBER
 
 
-def non_negative(unit: str):
-    """An argparse type: a finite number >= 0 of ``unit``."""
+def non_negative(unit: str, high: float | None = None):
+    """An argparse type: a finite number >= 0 of ``unit`` (at most ``high``, when given: a bound
+    that keeps a later computation from overflowing, such as ``time.sleep``'s)."""
 
     def parse(text: str) -> float:
         try:
@@ -136,7 +158,9 @@ def non_negative(unit: str):
             raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
         if not (math.isfinite(value) and value >= 0):
             raise argparse.ArgumentTypeError(f"{text!r} must be a finite, non-negative number of {unit}")
-        return value
+        if high is not None and value > high:
+            raise argparse.ArgumentTypeError(f"{text!r} must be at most {high:g} {unit}")
+        return value + 0.0  # -0 is 0
 
     return parse
 
@@ -171,7 +195,7 @@ def add_tol(p: argparse.ArgumentParser) -> None:
     """``--tol-deg DEG``: the classification tolerance, in degrees."""
     p.add_argument(
         "--tol-deg",
-        type=non_negative("degrees"),
+        type=non_negative("degrees", high=180.0),
         default=TOL_DEG,
         metavar="DEG",
         help="singular within this joint-space distance (deg) of an exactly singular pose "
@@ -228,7 +252,10 @@ def plot_path(path: str) -> Path:
     """``--plot``'s file name, checked (a .png, .svg or .pdf name; matplotlib installed)."""
     if not path.strip():
         raise UsageError("--plot needs a file name (.png, .svg or .pdf)")
-    out = Path(path)
+    try:
+        out = output_file(path, "--plot")
+    except ValueError as exc:
+        raise UsageError(f"--plot: {exc}") from None
     if out.suffix.lower() not in (".png", ".svg", ".pdf"):
         raise UsageError(f"--plot {path!r}: use a .png, .svg or .pdf file name")
     if importlib.util.find_spec("matplotlib") is None:

@@ -6,16 +6,16 @@ from __future__ import annotations
 import argparse
 import contextlib
 import importlib.util
-import json
 import sys
 from collections.abc import Iterator
-from pathlib import Path
 
 from yumi_pin.arms import ARMS, Arm
 from yumi_pin.atlas import atlas, default_slices
-from yumi_pin.cli.args import UsageError, add_arm, arm_of, whole_number
+from yumi_pin.cli.args import UsageError, add_arm, arm_of, one_line, whole_number
 from yumi_pin.cli.atlas_output import plot_cases, plot_slices, write_report
 from yumi_pin.cli.batch import progress_bar
+from yumi_pin.cli.json_output import dumps
+from yumi_pin.files import output_folder
 
 __all__ = ["add_commands"]
 
@@ -67,9 +67,10 @@ def atlas_command(args: argparse.Namespace) -> int:
             raise UsageError("--out needs a folder name")
         if importlib.util.find_spec("matplotlib") is None:
             raise UsageError("--out draws plots and needs matplotlib: pip install 'yumi-pin[plot]'")
-        out = Path(args.out)
-        if out.exists() and not out.is_dir():
-            raise UsageError(f"--out {args.out!r}: is a file, not a folder")
+        try:
+            out = output_folder(args.out, "--out folder")
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
         try:
             out.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
@@ -100,7 +101,7 @@ def atlas_command(args: argparse.Namespace) -> int:
                 raise UsageError(str(exc)) from None
     if args.json:
         payload = results[0].to_dict() if len(results) == 1 else {"atlases": [a.to_dict() for a in results]}
-        print(json.dumps(payload, indent=2))
+        print(dumps(payload, indent=2))
     else:
         for a in results:
             write_report(a, sys.stdout)
@@ -110,7 +111,7 @@ def atlas_command(args: argparse.Namespace) -> int:
         written = [out / f"atlas-cases-{tag}.png"]
         for a in results:
             (out / f"atlas-{a.arm.name}.json").write_text(
-                json.dumps(a.to_dict(), indent=2) + "\n", encoding="utf-8"
+                dumps(a.to_dict(), indent=2) + "\n", encoding="utf-8"
             )
             plot_slices(
                 default_slices(a.arm, steps=args.slice_steps, workers=args.workers),
@@ -118,7 +119,7 @@ def atlas_command(args: argparse.Namespace) -> int:
             )
             written += [out / f"atlas-{a.arm.name}.json", out / f"atlas-slices-{a.arm.name}.png"]
         if not args.json:
-            print("wrote " + ", ".join(str(p) for p in written))
+            print("wrote " + one_line(", ".join(str(p) for p in written)))
     return 0
 
 

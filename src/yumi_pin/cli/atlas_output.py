@@ -10,6 +10,7 @@ from typing import TextIO
 import numpy as np
 
 from yumi_pin.atlas import UNLISTED, Atlas, JointSlice
+from yumi_pin.cli.args import fixed
 
 __all__ = ["plot_cases", "plot_slices", "write_report"]
 
@@ -19,7 +20,7 @@ _PALETTE = ("C1", "C2", "C0", "C4", "C5", "C6", "C8", "C9")
 
 
 def _pose(q: np.ndarray | None) -> str:
-    return "-" if q is None else "(" + ", ".join(f"{v:.2f}" for v in np.degrees(q)) + ")"
+    return "-" if q is None else "(" + ", ".join(fixed(v, 2) for v in np.degrees(q)) + ")"
 
 
 def write_report(a: Atlas, out: TextIO) -> None:
@@ -30,7 +31,7 @@ def write_report(a: Atlas, out: TextIO) -> None:
     )
     fallback = int(((a.solves == 2) & a.kept).sum())
     note = f" ({fallback} of them on the rank-4 set, where the rank-5 solve failed)" if fallback else ""
-    out.write(f"  landed {a.landed}{note}, singular {a.singular}; wall time {a.wall_time:.1f} s\n")
+    out.write(f"  landed {a.landed}{note}, singular {a.singular}; wall time {fixed(a.wall_time, 1)} s\n")
     ranks = ", ".join(f"rank {r}: {n} (loses {6 - r} DOF)" for r, n in sorted(a.ranks.items(), reverse=True))
     out.write(f"  {ranks or 'no singular landing'}; lowest rank seen {a.lowest_rank}\n")
     if a.cases:
@@ -70,7 +71,7 @@ def plot_cases(atlases: Sequence[Atlas], path: Path) -> None:
             f"{a.arm.title}\n{a.singular} singular landings of {a.samples} starts, seed {a.seed}", fontsize=9
         )
         for k, v in enumerate(values):
-            ax.text(k, 100 * v, f"{100 * v:.0f}", ha="center", va="bottom", fontsize=7)
+            ax.text(k, 100 * v, fixed(100 * v, 0), ha="center", va="bottom", fontsize=7)
     fig.suptitle(
         "yumi-pin atlas: where random poses meet the singular set (a landing may hold several cases)",
         fontsize=9,

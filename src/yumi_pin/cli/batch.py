@@ -12,8 +12,9 @@ import contextlib
 import itertools
 import sys
 from collections.abc import Iterator
-from pathlib import Path
 from typing import TextIO
+
+import numpy as np
 
 from yumi_pin.arms import YUMI, Arm
 from yumi_pin.batch import classify_batch
@@ -21,7 +22,10 @@ from yumi_pin.batch.screening import ENGINES, engine_of
 from yumi_pin.cli.args import UsageError, non_negative, whole_number
 from yumi_pin.cli.batch_output import make_writer
 from yumi_pin.cli.joint_order import JointOrder, add_abb
+from yumi_pin.cli.json_output import dumps
+from yumi_pin.cli.limits import add_strict_limits, check_stack_limits, describe_outside, warn
 from yumi_pin.cli.poses import count_poses, iter_pose_chunks
+from yumi_pin.files import output_file
 
 __all__ = [
     "add_batch_options",
@@ -75,9 +79,10 @@ def open_output(path: str | None) -> Iterator[TextIO]:
     if path is None or path == "-":
         yield sys.stdout
         return
-    target = Path(path)
-    if target.is_dir():
-        raise UsageError(f"{target}: is a directory")
+    try:
+        target = output_file(path)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
     try:
         handle = target.open("w", encoding="utf-8", newline="")
     except OSError as exc:
@@ -99,10 +104,16 @@ def classify_file(args: argparse.Namespace, kind: str, arm: Arm = YUMI) -> int:
     order = JointOrder.of(args, arm)
     chunks = iter_pose_chunks(args.file, args.rad, arm, abb=order.abb)
     first = next(chunks)  # a file that is unreadable from the start fails before anything is written
+    outside, total, example = 0, 0, None
     with open_output(args.output) as out, progress_bar(count_poses(args.file), args.quiet) as advance:
         writer = make_writer(kind, out, len(first.q[0]), order)
         try:
             for chunk in itertools.chain([first], chunks):
+                within = check_stack_limits(args, arm, chunk.q, chunk.labels)
+                if example is None and not within.all():
+                    k = int(np.flatnonzero(~within)[0])
+                    example = f"{chunk.labels[k]}: {describe_outside(arm, chunk.q[k])}"
+                outside, total = outside + int((~within).sum()), total + len(within)
                 result = classify_batch(
                     chunk.q,
                     tol_deg=args.tol_deg,
@@ -114,22 +125,21 @@ def classify_file(args: argparse.Namespace, kind: str, arm: Arm = YUMI) -> int:
                 writer.write(chunk.labels, result)
         finally:
             writer.close()
+    if outside and kind == "table":  # csv and JSON say within_limits per pose
+        warn(args, f"{outside} of {total} poses are outside the joint limits (first, {example})")
     return 0
 
 
 def _read_path(args: argparse.Namespace, arm: Arm):
-    import numpy as np
-
     chunks = list(iter_pose_chunks(args.file, args.rad, arm, time_column=True, abb=args.abb))
     q = np.concatenate([c.q for c in chunks])
     times = [c.t for c in chunks]
     t = None if any(x is None for x in times) else np.concatenate(times)
-    return q, t
+    return q, t, [label for c in chunks for label in c.labels]
 
 
 def check_path_command(args: argparse.Namespace) -> int:
     """``check-path FILE``: exit 1 when the path meets a singular pose, 0 when it does not."""
-    import json
     import math
 
     from yumi_pin.batch import check_path
@@ -143,7 +153,15 @@ def check_path_command(args: argparse.Namespace) -> int:
         from yumi_pin.cli.args import plot_path
 
         plot_path(args.plot)  # checked before the work
-    q, t = _read_path(args, arm)
+    q, t, labels = _read_path(args, arm)
+    within = check_stack_limits(args, arm, q, labels)
+    if not within.all() and not args.json:
+        k = int(np.flatnonzero(~within)[0])
+        warn(
+            args,
+            f"{int((~within).sum())} of {len(q)} samples are outside the joint limits "
+            f"(first, {labels[k]}: {describe_outside(arm, q[k])})",
+        )
     with progress_bar(2 * len(q), args.quiet, "steps") as advance:
         try:
             report = check_path(
@@ -169,7 +187,7 @@ def check_path_command(args: argparse.Namespace) -> int:
             found["sample_by_sample"] = [
                 order.annotate(s, {"q_deg": row}) for s, row in zip(found["sample_by_sample"], q, strict=True)
             ]
-        print(json.dumps(found))
+        print(dumps(found))
     else:
         print("\n".join(path_summary(report, args.file, order)))
     return 1 if report.meets_singularity else 0
@@ -198,6 +216,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "a plain .npy file is in ABB's order (axes 1..6 then axis 7: rax_1..rax_6, eax_a; a .csv header "
         "or .npy field names say their order themselves); joint values are printed in that order too",
     )
+    add_strict_limits(p)
     add_tol(p)
     p.add_argument(
         "--jump-deg",

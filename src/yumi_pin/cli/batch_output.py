@@ -10,14 +10,15 @@ before it on disk, complete; the JSON writer closes its array on the way out.
 from __future__ import annotations
 
 import csv
-import json
 import math
 from typing import TextIO
 
 import numpy as np
 
 from yumi_pin.batch import BatchClassification
+from yumi_pin.cli.args import fixed
 from yumi_pin.cli.joint_order import JointOrder
+from yumi_pin.cli.json_output import dumps
 
 __all__ = ["FORMATS", "make_writer"]
 
@@ -29,7 +30,7 @@ def pose_record(label: str, r: BatchClassification, i: int, order: JointOrder | 
     with an ABB ``order``, ``q_abb_deg`` and ``nearest_abb_deg`` too."""
     rec = r.record(i)
     deg = {k: None if rec[k] is None else np.degrees(rec[k]).tolist() for k in ("q", "nearest")}
-    out = {"pose": label, "q_deg": deg["q"]}
+    out = {"pose": label, "q_deg": deg["q"], "within_limits": rec["within_limits"]}
     out |= {k: rec[k] for k in ("flagged", "singular", "rank", "cases", "listed", "circuits")}
     for key in ("distance", "singular_distance"):
         out[f"{key}_deg"] = None if rec[key] is None else math.degrees(rec[key])
@@ -59,7 +60,7 @@ class _Table(_Writer):
         lines = []
         for i, label in enumerate(labels):
             cases = ", ".join(r.case_labels(i)) if r.listed[i] else ("unlisted" if r.singular[i] else "-")
-            dist = "-" if math.isnan(r.distance[i]) else f"{math.degrees(r.distance[i]):.4f}"
+            dist = "-" if math.isnan(r.distance[i]) else fixed(math.degrees(r.distance[i]), 4)
             yes = "yes" if r.singular[i] else "no"
             lines.append(f"{label:<12} {yes:<8} {int(r.rank[i]):>4} {cases:<36} {dist:>10}\n")
         self.out.write("".join(lines))
@@ -75,6 +76,7 @@ class _Csv(_Writer):
             [
                 "pose",
                 *q,
+                "within_limits",
                 "flagged",
                 "singular",
                 "rank",
@@ -102,6 +104,7 @@ class _Csv(_Writer):
                 [
                     label,
                     *map(repr, np.degrees(shown(r.q[i])).tolist()),
+                    str(bool(r.within_limits[i])).lower(),
                     str(bool(r.flagged[i])).lower(),
                     str(bool(r.singular[i])).lower(),
                     int(r.rank[i]),
@@ -127,7 +130,7 @@ class _Json(_Writer):
     def write(self, labels: list[str], r: BatchClassification) -> None:
         parts = []
         for i, label in enumerate(labels):
-            parts.append(("\n" if self.first else ",\n") + json.dumps(pose_record(label, r, i, self.order)))
+            parts.append(("\n" if self.first else ",\n") + dumps(pose_record(label, r, i, self.order)))
             self.first = False
         self.out.write("".join(parts))
         self.out.flush()
@@ -140,7 +143,7 @@ class _Json(_Writer):
 class _JsonLines(_Writer):
     def write(self, labels: list[str], r: BatchClassification) -> None:
         records = (pose_record(label, r, i, self.order) for i, label in enumerate(labels))
-        self.out.write("".join(json.dumps(rec) + "\n" for rec in records))
+        self.out.write("".join(dumps(rec) + "\n" for rec in records))
         self.out.flush()
 
 
@@ -151,14 +154,14 @@ def make_writer(kind: str, out: TextIO, nq: int, order: JointOrder | None = None
 
 
 def _when(report, i: int) -> str:
-    return f"t = {report.t[i]:.3f} s" if report.timed else f"sample {i}"
+    return f"t = {fixed(report.t[i], 3)} s" if report.timed else f"sample {i}"
 
 
 def path_summary(report, name: str, order: JointOrder | None = None) -> list[str]:
     """The text ``check-path`` prints: what was checked, then each kind of segment (degrees); a
     joint named in the seed's terms, and in ABB's too with an ABB ``order``."""
     n = len(report)
-    span = f", {report.t[0]:.3f} .. {report.t[-1]:.3f} s" if report.timed and n else ""
+    span = f", {fixed(report.t[0], 3)} .. {fixed(report.t[-1], 3)} s" if report.timed and n else ""
     lines = [
         f"{name}: {n} samples{span}; singular within {math.degrees(report.tol):g} deg (joint-space norm)"
     ]
@@ -170,11 +173,11 @@ def path_summary(report, name: str, order: JointOrder | None = None) -> list[str
             lines.append(
                 f"  samples {s.start}..{s.stop} ({_when(report, s.start)} .. {_when(report, s.stop)}): "
                 f"{case}, rank {s.rank}; closest at sample {s.closest}, "
-                f"{math.degrees(s.distance):.4f} deg away"
+                f"{fixed(math.degrees(s.distance), 4)} deg away"
             )
     else:
         finite = c.clearance[np.isfinite(c.clearance)]
-        least = f"{math.degrees(float(np.min(finite))):.3f}" if finite.size else "-"
+        least = fixed(math.degrees(float(np.min(finite))), 3) if finite.size else "-"
         lines.append(
             f"no sample within the tolerance of a singular pose (least certified clearance {least} deg)"
         )
@@ -201,7 +204,7 @@ def path_summary(report, name: str, order: JointOrder | None = None) -> list[str
     if n:
         worst = np.unravel_index(int(np.argmin(report.margins)), report.margins.shape)
         lines.append(
-            f"least joint-limit margin: {math.degrees(float(report.margins[worst])):.3f} deg "
+            f"least joint-limit margin: {fixed(math.degrees(float(report.margins[worst])), 3)} deg "
             f"({(order or JointOrder(report.arm)).joint(int(worst[1]))}, sample {worst[0]})"
         )
     if report.uncertified:
@@ -218,7 +221,7 @@ def _label(label) -> str:
 
 
 def _fmt(x: float) -> str:
-    return "undefined" if x is None or math.isnan(x) else f"{math.degrees(x):.3f}"
+    return "undefined" if x is None or math.isnan(x) else fixed(math.degrees(x), 3)
 
 
 def write_samples(report, out: TextIO, order: JointOrder | None = None) -> None:

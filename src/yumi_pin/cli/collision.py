@@ -6,12 +6,13 @@ Degrees in (``--rad`` for radians), the seed's order q1..q7 or ABB's with ``--ab
 from __future__ import annotations
 
 import argparse
-import json
 
 import numpy as np
 
-from yumi_pin.cli.args import add_arm, arm_of, parse_pose
+from yumi_pin.cli.args import add_arm, arm_of, fixed, parse_pose
 from yumi_pin.cli.joint_order import JointOrder, add_joint_values
+from yumi_pin.cli.json_output import dumps
+from yumi_pin.cli.limits import check_limits
 from yumi_pin.kinematics.collision import checked_pairs, self_collision
 from yumi_pin.kinematics.model import srdf_path
 
@@ -22,9 +23,9 @@ def _cmd_collisions(args: argparse.Namespace) -> int:
     arm = arm_of(args)
     order = JointOrder.of(args, arm)
     q = parse_pose(args.q, args.rad, arm, order.abb)
+    within = check_limits(args, arm, q)
     colliding = self_collision(q, arm=arm)
     checked = checked_pairs(arm)
-    within = arm.within_limits(q)
     if args.json:
         record = {
             "q_deg": np.degrees(q).tolist(),
@@ -32,11 +33,11 @@ def _cmd_collisions(args: argparse.Namespace) -> int:
             "colliding": [list(p) for p in colliding],
             "checked": [list(p) for p in checked],
         }
-        print(json.dumps(order.annotate(record, {"q_deg": q})))
+        print(dumps(order.annotate(record, {"q_deg": q})))
         return 0
     srdf = srdf_path(arm)
     source = f"the SRDF, {srdf.name}" if srdf is not None else "computed for this arm"
-    shown = "  ".join(f"{v:.4f}" for v in np.degrees(order.shown(q)))
+    shown = "  ".join(fixed(v, 4) for v in np.degrees(order.shown(q)))
     print(f"{order.heading()}: {shown}{'' if within else '  (outside the joint limits)'}")
     print(f"pairs of links checked ({source}): " + (", ".join(f"{a}-{b}" for a, b in checked) or "none"))
     if colliding:

@@ -33,6 +33,7 @@ from yumi_pin.cli.inverse_output import (
     solution_report,
 )
 from yumi_pin.cli.joint_order import JointOrder, add_abb, add_joint_values
+from yumi_pin.cli.limits import check_limits
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.inverse import arm_angle_map, best_arm_angle, escape, ik
 from yumi_pin.inverse.rapid import RapidError, parse_jointtarget, parse_robtarget
@@ -236,6 +237,7 @@ def _cmd_escape(args: argparse.Namespace) -> int:
             raise UsageError(str(exc)) from None
     else:
         q = parse_pose(args.q, args.rad, arm, abb=order.abb)
+    check_limits(args, arm, q)
     clearance = _numbers([args.clearance], 1, "--clearance", "degrees")[0]
     if not 0 < clearance <= 90:
         raise UsageError(f"--clearance must be more than 0 and at most 90 degrees, got {args.clearance}")
@@ -287,7 +289,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="the arm angles at which a tool0 pose has a solution, per configuration",
         description="Sweep the arm angle of a tool0 pose and print, per configuration label, the "
         "intervals (deg) where a solution exists within the joint limits, with the smallest "
-        "joint-limit margin and distance to a singular pose (deg, joint space) along them.",
+        "joint-limit margin and distance to a singular pose (deg, joint space) along them. "
+        "Exits 1 when there is no such arm angle (the pose is out of reach within the limits).",
     )
     _add_pose_options(p)
     p.add_argument("--step", default="2", metavar="DEG", help="sweep step (deg, default 2)")

@@ -5,15 +5,15 @@ seed-order ones)."""
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 
 import numpy as np
 
 from yumi_pin.arms import YUMI
-from yumi_pin.cli.args import UsageError, fixed, plot_path
+from yumi_pin.cli.args import UsageError, fixed, one_line, plot_path
 from yumi_pin.cli.joint_order import JointOrder
+from yumi_pin.cli.json_output import dumps
 from yumi_pin.inverse import ArmAngleMap, Escape, IKResult, IKSolution
 from yumi_pin.inverse.rapid import format_jointtarget, format_robtarget, quadrant_matches, robtarget_conf
 from yumi_pin.redundancy import arm_angle
@@ -32,26 +32,10 @@ __all__ = [
 _HOW = {"another solution": "jumping to another solution of the pose", "arm angle": "changing the arm angle"}
 
 
-def dumps(report: dict) -> str:
-    """``report`` as one line of strict JSON: a NaN or infinite number (a distance to a singular pose
-    the search did not find, say) is null, not ``NaN``/``Infinity``, which JSON parsers reject."""
-
-    def finite(x):
-        if isinstance(x, float):
-            return x if math.isfinite(x) else None
-        if isinstance(x, dict):
-            return {k: finite(v) for k, v in x.items()}
-        if isinstance(x, list | tuple):
-            return [finite(v) for v in x]
-        return x
-
-    return json.dumps(finite(report), allow_nan=False)
-
-
 def _away(d: float) -> str:
     """The distance ``d`` (rad) to the nearest singular pose, in words."""
     if math.isfinite(d):
-        return f"{math.degrees(d):.2f} deg from the nearest singular pose"
+        return f"{fixed(math.degrees(d), 2)} deg from the nearest singular pose"
     return "clear of singular poses (the search for the nearest one found none)"
 
 
@@ -131,13 +115,14 @@ def print_solutions(
             if not hits:
                 flags.append("no representative in the robtarget's quadrants cf1, cf4, cf6")
             elif not any(np.allclose(h, s.q) for h in hits):
-                shown = " ".join(f"{v:.4f}" for v in np.degrees(order.shown(hits[0])))
+                shown = " ".join(fixed(v, 4) for v in np.degrees(order.shown(hits[0])))
                 flags.append(f"in the robtarget's quadrants as {'ABB axes' if order.abb else 'q'} = {shown}")
             else:
                 flags.append("in the robtarget's quadrants cf1, cf4, cf6")
         print(
-            f"{s.config!s:<23} {_deg(order.shown(s.q))}  {math.degrees(s.margin):7.2f}  "
-            f"{math.degrees(s.singular_distance):7.2f}" + (f"   [{'; '.join(flags)}]" if flags else "")
+            f"{s.config!s:<23} {_deg(order.shown(s.q))}  {fixed(math.degrees(s.margin), 2):>7}  "
+            f"{fixed(math.degrees(s.singular_distance), 2):>7}"
+            + (f"   [{'; '.join(flags)}]" if flags else "")
         )
         if rapid:
             robtarget, jointtarget = _rapid(s.q, pose, s.config)
@@ -196,14 +181,18 @@ def print_map(m: ArmAngleMap, as_json: bool, best, order: JointOrder | None = No
         print("  none: the pose has no solution at any arm angle")
     print("  config (s2, s6, sdet)   from (deg)   to (deg)   min margin   min to singular (deg)")
     for i, r in zip(m.intervals, report["intervals"], strict=True):
-        span = "   the whole circle    " if i.full else f"{r['start_deg']:10.3f}  {r['end_deg']:10.3f}"
-        dist = "n/a" if r["min_singular_distance_deg"] is None else f"{r['min_singular_distance_deg']:.2f}"
-        print(f"  {i.config!s:<23} {span}   {r['min_margin_deg']:9.2f}   {dist:>10}")
+        span = (
+            "   the whole circle    "
+            if i.full
+            else f"{fixed(r['start_deg'], 3):>10}  {fixed(r['end_deg'], 3):>10}"
+        )
+        dist = "n/a" if r["min_singular_distance_deg"] is None else fixed(r["min_singular_distance_deg"], 2)
+        print(f"  {i.config!s:<23} {span}   {fixed(r['min_margin_deg'], 2):>9}   {dist:>10}")
     found = [b for b in best or [] if b is not None]
     for b, r in zip(found, report["best"], strict=True):
         print(
-            f"best arm angle of {b.solution.config!s}: {r['arm_angle_deg']:.3f} deg "
-            f"(min of margin and distance to singular {r['criterion_deg']:.2f} deg), "
+            f"best arm angle of {b.solution.config!s}: {fixed(r['arm_angle_deg'], 3)} deg "
+            f"(min of margin and distance to singular {fixed(r['criterion_deg'], 2)} deg), "
             f"{'ABB axes' if order.abb else 'q'} = {_deg(order.shown(b.solution.q))}"
         )
 
@@ -270,7 +259,7 @@ def plot_map(m: ArmAngleMap, path: str, best=None) -> None:
         raise UsageError(f"--plot {path}: cannot write ({exc.strerror or exc})") from None
     finally:
         plt.close(fig)
-    print(f"wrote {out}", file=sys.stderr)  # stdout stays the map (JSON with --json)
+    print(f"wrote {one_line(str(out))}", file=sys.stderr)  # stdout stays the map (JSON with --json)
 
 
 def print_escape(e: Escape, as_json: bool, rapid: bool, order: JointOrder | None = None) -> None:
@@ -279,6 +268,8 @@ def print_escape(e: Escape, as_json: bool, rapid: bool, order: JointOrder | None
     report = {
         "start_deg": np.degrees(e.start).tolist(),
         "q_deg": np.degrees(e.q).tolist(),
+        "start_within_limits": e.start_within_limits,
+        "within_limits": e.within_limits,
         "escaped": e.escaped,
         "motion": e.motion,
         "joint_motion_deg": math.degrees(e.joint_motion),
@@ -301,7 +292,7 @@ def print_escape(e: Escape, as_json: bool, rapid: bool, order: JointOrder | None
         print(f"already {_away(e.singular_distance)}: nothing to do")
     elif e.escaped:
         how = _HOW.get(e.motion, f"the {e.motion}")
-        print(f"escaped by {how}: {math.degrees(e.joint_motion):.3f} deg of joint motion")
+        print(f"escaped by {how}: {fixed(math.degrees(e.joint_motion), 3)} deg of joint motion")
         print(f"{f'q {unit}:':<{width}}{_deg(order.shown(e.q))}")
         print(f"now {_away(e.singular_distance)}; tool0 held to {e.pose_error:.1e} (m + rad)")
     else:
@@ -311,7 +302,11 @@ def print_escape(e: Escape, as_json: bool, rapid: bool, order: JointOrder | None
     for k, v in e.attempts.items():
         print(
             f"  {k}: "
-            + ("does not reach the clearance" if v is None else f"{math.degrees(v):.3f} deg of joint motion")
+            + (
+                "does not reach the clearance"
+                if v is None
+                else f"{fixed(math.degrees(v), 3)} deg of joint motion"
+            )
         )
     if rapid:
         print(f"jointtarget {report['jointtarget']}")

@@ -41,9 +41,11 @@ def add_joint_values(
     rad_help: str = "joint values are in radians",
     abb_help: str = ABB_HELP,
 ) -> None:
-    """The joint values a command takes: positional ``Q``s (negative numbers allowed), ``--rad``
-    and ``--abb``; :func:`yumi_pin.cli.args.parse_pose` reads them."""
+    """The joint values a command takes: positional ``Q``s (negative numbers allowed), ``--rad``,
+    ``--abb`` and ``--strict-limits``; :func:`yumi_pin.cli.args.parse_pose` reads them and
+    :func:`yumi_pin.cli.limits.check_limits` says whether they are within the joint limits."""
     from yumi_pin.cli.args import accept_negative_numbers
+    from yumi_pin.cli.limits import add_strict_limits
 
     accept_negative_numbers(p)
     p.add_argument(
@@ -51,6 +53,7 @@ def add_joint_values(
     )
     p.add_argument("--rad", action="store_true", help=rad_help)
     add_abb(p, abb_help)
+    add_strict_limits(p)
 
 
 def abb_names(arm: Arm) -> tuple[str, ...]:

@@ -9,7 +9,6 @@ translation in metres, as :func:`yumi_pin.fk` returns it).
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from collections.abc import Sequence
 
@@ -24,6 +23,8 @@ from yumi_pin.cli.args import (
     reference_label,
 )
 from yumi_pin.cli.joint_order import JointOrder, add_joint_values
+from yumi_pin.cli.json_output import dumps
+from yumi_pin.cli.limits import check_limits
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.geometry import matrix_to_quaternion, matrix_to_rpy
 from yumi_pin.kinematics import State
@@ -69,16 +70,17 @@ def _angle_text(value: float | None) -> str:
 def _cmd_fk(args: argparse.Namespace) -> int:
     order = JointOrder.of(args, YUMI)
     state = State(parse_pose(args.q, args.rad, abb=order.abb))
+    check_limits(args, YUMI, state.q)
     report = order.annotate(_pose_report(state, parse_reference(args.reference)), {"q_deg": state.q})
     if args.json:
-        print(json.dumps(report))
+        print(dumps(report))
         return 0
     fmt = "  ".join
-    print(f"{order.heading() + ':':<20} {fmt(f'{v:.4f}' for v in np.degrees(order.shown(state.q)))}")
+    print(f"{order.heading() + ':':<20} {fmt(fixed(v, 4) for v in np.degrees(order.shown(state.q)))}")
     print("tool0 in the base frame:")
-    print(f"  position (mm):     {fmt(f'{v:.4f}' for v in report['position_mm'])}")
-    print(f"  R P Y (deg):       {fmt(f'{v:.4f}' for v in report['rpy_deg'])}   (R = Rz(Y) Ry(P) Rx(R))")
-    print(f"  quaternion w x y z: {fmt(f'{v:.8f}' for v in report['quaternion_wxyz'])}")
+    print(f"  position (mm):     {fmt(fixed(v, 4) for v in report['position_mm'])}")
+    print(f"  R P Y (deg):       {fmt(fixed(v, 4) for v in report['rpy_deg'])}   (R = Rz(Y) Ry(P) Rx(R))")
+    print(f"  quaternion w x y z: {fmt(fixed(v, 8) for v in report['quaternion_wxyz'])}")
     print(f"within joint limits: {'yes' if report['within_limits'] else 'no'}")
     angles = report["arm_angle_deg"]
     print(f"arm angle (deg), reference {args.reference}:")
@@ -91,6 +93,7 @@ def _cmd_fk(args: argparse.Namespace) -> int:
 def _cmd_arm_angle(args: argparse.Namespace) -> int:
     order = JointOrder.of(args, YUMI)
     state = State(parse_pose(args.q, args.rad, abb=order.abb))
+    within = check_limits(args, YUMI, state.q)
     reference = parse_reference(args.reference)
     conventions = CONVENTIONS if args.convention == "both" else (args.convention,)
     angles = _arm_angles(state, reference, conventions)
@@ -109,6 +112,7 @@ def _cmd_arm_angle(args: argparse.Namespace) -> int:
     distance = None if math.isnan(limitation.distance) else math.degrees(limitation.distance)
     report = {
         "q_deg": np.degrees(state.q).tolist(),
+        "within_limits": within,
         "reference": reference_label(reference),
         "arm_angle_deg": {c: a["deg"] for c, a in angles.items()},
         "undefined": {c: a["undefined"] for c, a in angles.items() if a["undefined"]},
@@ -123,22 +127,23 @@ def _cmd_arm_angle(args: argparse.Namespace) -> int:
     }
     report = order.annotate(report, {"q_deg": state.q})
     if args.json:
-        print(json.dumps(report))
+        print(dumps(report))
         return 0
     names = {"abb": "abb (RobotStudio):", "seed": "seed (Eq. 14):"}
-    print(f"{order.heading() + ':':<15} {'  '.join(f'{v:.4f}' for v in np.degrees(order.shown(state.q)))}")
+    print(f"{order.heading() + ':':<15} {'  '.join(fixed(v, 4) for v in np.degrees(order.shown(state.q)))}")
     print(f"arm angle (deg), reference {args.reference}:")
     for c, a in angles.items():
         print(f"  {names[c]:<19}{a['undefined'] or fixed(a['deg'])}")
     print(f"algorithmic singularities ({check_convention}, tol {found.tol:g}): {', '.join(found) or 'none'}")
     aug = measures["augmentation_rad_per_rad"]
     print(
-        f"  |q2| = {measures['shoulder_abs_q2_deg']:.4f} deg, |q6| = {measures['wrist_abs_q6_deg']:.4f} deg, "
+        f"  |q2| = {fixed(measures['shoulder_abs_q2_deg'], 4)} deg, "
+        f"|q6| = {fixed(measures['wrist_abs_q6_deg'], 4)} deg, "
         f"arm-angle rate of the self-motion = {'n/a' if aug is None else f'{aug:.2e}'} rad/rad, "
-        f"representation sine = {measures['representation_sine']:.4f}"
+        f"representation sine = {fixed(measures['representation_sine'], 4)}"
     )
     print(f"configuration (sign q2, sign q6, sign det J_-3): {label}")
-    far = "n/a" if distance is None else f"{distance:.3f} deg"
+    far = "n/a" if distance is None else f"{fixed(distance, 3)} deg"
     print(f"distance to the third boundary, det J_-3 = 0 (ABB's 'kinematic limitation'): {far}")
     return 0
 

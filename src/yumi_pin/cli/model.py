@@ -7,34 +7,30 @@ import argparse
 import json
 import math
 import sys
-from pathlib import Path
 
 from yumi_pin.arms import urdf_string
-from yumi_pin.cli.args import UsageError, add_arm, arm_of
+from yumi_pin.cli.args import UsageError, add_arm, arm_of, one_line
+from yumi_pin.files import output_file
 
 __all__ = ["add_commands"]
 
 
 def _write(args: argparse.Namespace, text: str) -> int:
-    """``text`` to ``--output`` (standard output when absent or ``-``)."""
+    """``text`` to ``--output`` (standard output when absent or ``-``), its missing folders created;
+    the path checked first by :func:`yumi_pin.files.output_file`."""
     if args.output is None or args.output == "-":
         sys.stdout.write(text)
         return 0
-    if not args.output.strip():
-        raise UsageError("the output path is empty")
-    path = Path(args.output)
-    blocking = next((p for p in reversed(path.parents) if p.exists() and not p.is_dir()), None)
-    if blocking is not None:
-        raise UsageError(f"cannot write {args.output}: {blocking} is a file, not a folder")
-    if path.is_dir():
-        raise UsageError(f"cannot write {args.output}: it is a folder")
+    try:
+        path = output_file(args.output, parents=True)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text, encoding="utf-8")
-    except (OSError, ValueError) as exc:  # ValueError: an embedded NUL
-        reason = getattr(exc, "strerror", None) or exc
-        raise UsageError(f"cannot write {args.output}: {reason}") from None
-    print(f"wrote {path}", file=sys.stderr)
+    except OSError as exc:  # what changed since the check, or what only writing finds (a full disk)
+        raise UsageError(f"cannot write {args.output}: {exc.strerror or exc}") from None
+    print(f"wrote {one_line(str(path))}", file=sys.stderr)
     return 0
 
 

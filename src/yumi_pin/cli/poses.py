@@ -11,12 +11,20 @@ Files are read a chunk at a time, so memory stays flat on a file of ten million 
 memory-mapped). A bad row ends the reading with a :class:`UsageError` naming the file and the line
 (``.csv``, 1-based) or row (``.npy``, 0-based), after the rows before it have been handed out, so
 their results are not lost.
+
+Any file is refused in one line, never a traceback: the path by :func:`yumi_pin.files.input_file`
+(missing, a folder, /dev/null ...); a ``.npy``'s header by :func:`yumi_pin.files.npy_header`,
+against the file's size, before anything is mapped (no pickles: ``allow_pickle=False``; only real
+numbers); a CSV's lines are read at most :data:`MAX_LINE` characters at a time, split at ``\\n``,
+``\\r\\n`` and ``\\r`` only (as the csv module does: a form feed or U+2028 inside a line does not
+move the line numbers).
 """
 
 from __future__ import annotations
 
 import csv
 import math
+import warnings
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,14 +32,28 @@ from pathlib import Path
 import numpy as np
 
 from yumi_pin.arms import YUMI, Arm
-from yumi_pin.cli.args import UsageError
+from yumi_pin.cli.args import UsageError, joint_bound, too_large
 from yumi_pin.cli.joint_order import JointOrder, read_abb
+from yumi_pin.files import input_file, npy_header
 from yumi_pin.kinematics.joints import abb_axis_names
 
-__all__ = ["CHUNK_ROWS", "PoseChunk", "count_poses", "iter_pose_chunks"]
+__all__ = ["CHUNK_ROWS", "MAX_LINE", "PoseChunk", "count_poses", "iter_pose_chunks"]
 
 #: Rows read (and classified, and written) at a time.
 CHUNK_ROWS: int = 50_000
+#: The longest line of a CSV pose file (characters, without its end); a pose takes a few hundred.
+MAX_LINE: int = 1 << 20
+#: What a .npy of each dtype kind holds, when it is not real numbers.
+_NOT_REAL = {
+    "b": "booleans",
+    "c": "complex numbers",
+    "m": "time spans",
+    "M": "dates",
+    "O": "Python objects",
+    "S": "bytes",
+    "U": "text",
+    "V": "raw records",
+}
 
 
 @dataclass(frozen=True)
@@ -103,17 +125,28 @@ def _columns(
     return _Columns(index, [header[i].strip() for i in index], timed)
 
 
-def _first_bad(values: np.ndarray) -> int | None:
-    """The index of the first row of ``values`` that is not finite, or None."""
-    bad = ~np.isfinite(values).all(axis=1)
+def _first_bad(values: np.ndarray, nq: int, radians: bool) -> int | None:
+    """The index of the first row of ``values`` with a value that is not finite, or a joint value
+    (the first ``nq`` columns) beyond :func:`yumi_pin.cli.args.joint_bound`; or None."""
+    bad = ~np.isfinite(values).all(axis=1) | (np.abs(values[:, :nq]) > joint_bound(radians)).any(axis=1)
     if not bad.any():
         return None
     return int(np.argmax(bad))
 
 
-def _not_finite(row: np.ndarray, names: Sequence[str], nq: int) -> str:
+def _not_finite(row: np.ndarray, names: Sequence[str], nq: int, radians: bool) -> str:
+    """What is wrong with ``row``: a value that is not finite, or a joint value too large."""
     which = ", ".join(f"{name}={v}" for name, v in zip(names, row, strict=True) if not math.isfinite(v))
-    return f"a pose must be {nq} finite numbers, got {which}"
+    if which:
+        return f"a pose must be {nq} finite numbers, got {which}"
+    big = next(k for k in range(nq) if abs(row[k]) > joint_bound(radians))
+    return too_large(names[big], float(row[big]), radians)
+
+
+def _brief(exc: BaseException) -> str:
+    """An exception's message for one of ours: its first line, at most 160 characters."""
+    text = (str(exc).splitlines() or [type(exc).__name__])[0]
+    return text if len(text) <= 160 else text[:150] + " ..."
 
 
 def _npy_chunks(
@@ -122,9 +155,21 @@ def _npy_chunks(
     nq = arm.nq
     unit = "radians" if radians else "degrees"
     try:
-        data = np.load(path, mmap_mode="r", allow_pickle=False)
+        dtype = npy_header(path)[1]
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    if dtype.names is None and dtype.kind not in "iuf":
+        what = _NOT_REAL.get(dtype.kind, "values")
+        raise UsageError(
+            f"{path}: the array holds {what} ({dtype}), not real numbers: expected an n x {nq} array "
+            f"of joint values in {unit}"
+        )
+    try:
+        with warnings.catch_warnings():  # numpy's note on a header written by Python 2: not ours
+            warnings.simplefilter("ignore")
+            data = np.load(path, mmap_mode="r", allow_pickle=False)  # never a pickle
     except (OSError, ValueError) as exc:
-        raise UsageError(f"{path}: not a readable .npy array ({exc})") from None
+        raise UsageError(f"{path}: not a readable .npy array ({_brief(exc)})") from None
     fields = data.dtype.names
     if fields is not None:  # a structured array: its field names say the order
         cols = _columns(fields, arm, abb, time_column, str(path), "the array's fields")
@@ -165,7 +210,7 @@ def _npy_chunks(
     for start in range(0, len(data), rows):
         block = block_of(start)
         labels = [f"row {i}" for i in range(start, start + len(block))]
-        bad = _first_bad(block)
+        bad = _first_bad(block, nq, radians)
         good = block if bad is None else block[:bad]
         if len(good):
             q = read_abb(good, arm) if vendor_order else good[:, :nq]
@@ -173,11 +218,41 @@ def _npy_chunks(
             t = good[:, nq] if cols is not None and cols.timed else None
             yield PoseChunk(labels[: len(good)], q, t)
         if bad is not None:
-            raise UsageError(f"{path}: row {start + bad}: {_not_finite(block[bad], names, nq)}")
+            raise UsageError(f"{path}: row {start + bad}: {_not_finite(block[bad], names, nq, radians)}")
 
 
-def _cells(line: str) -> list[str]:
-    return line.split(",") if '"' not in line else next(csv.reader([line]))
+def _lines(handle) -> Iterator[str]:
+    """The lines of a text file opened with ``newline=""``, split at ``\\n``, ``\\r\\n`` and ``\\r`` only
+    (not at the form feeds, U+2028 ... that ``str.splitlines`` splits at), each read at most
+    :data:`MAX_LINE` characters (and its end) at a time: a longer one comes in pieces, the first
+    without its end."""
+    while line := handle.readline(MAX_LINE + 2):
+        yield line
+
+
+def _cells(line: str) -> tuple[list[str], str | None]:
+    """A line's comma-separated values (CSV quoting if it has a quote; none for a blank line or a
+    comment), or no values and the problem."""
+    text = line.rstrip("\r\n")
+    if len(text) > MAX_LINE:
+        return [], f"longer than {MAX_LINE} characters: not a line of poses"
+    if not text.strip() or text.lstrip().startswith("#"):
+        return [], None
+    if '"' not in text:
+        return text.split(","), None
+    try:
+        return next(csv.reader([text])), None
+    except csv.Error as exc:  # a quoted field over the csv module's limit (131072 characters)
+        if "field limit" in str(exc):
+            return [], f"a field is longer than the CSV reader's limit of {csv.field_size_limit()} characters"
+        return [], f"not CSV ({exc})"
+
+
+def _value(cell: str) -> str:
+    """A value for a message: quoted (its spaces and tabs trimmed, other characters escaped), cut
+    short when long."""
+    text = cell.strip(" \t")
+    return repr(text) if len(text) <= 40 else f"{text[:30]!r}... ({len(text)} characters)"
 
 
 def _csv_chunks(
@@ -187,49 +262,44 @@ def _csv_chunks(
     try:
         handle = path.open(encoding="utf-8-sig", newline="")  # a spreadsheet may start with a BOM
     except OSError as exc:
-        raise UsageError(f"{path}: cannot read ({exc})") from None
+        raise UsageError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    n = 0  # lines read
+    columns: _Columns | None = None
+    labels: list[str] = []
+    values: list[list[float]] = []
+    seen = 0
+
+    def flush() -> PoseChunk:
+        arr = np.array(values, dtype=float).reshape(-1, len(cols))
+        q = arr[:, :nq] if radians else np.radians(arr[:, :nq])
+        return PoseChunk(list(labels), q, arr[:, nq] if columns.timed else None)
+
     with handle:
-        lines = enumerate(handle, start=1)
         try:
-            header_line, header = next(
-                (n, s) for n, s in lines if s.strip() and not s.lstrip().startswith("#")
-            )
-        except StopIteration:
-            raise UsageError(f"{path}: empty (expected a header q1..q{nq} and one pose a row)") from None
-        except UnicodeDecodeError as exc:
-            raise UsageError(f"{path}: cannot read ({exc})") from None
-        head = _cells(header.rstrip("\r\n"))
-        columns = _columns(head, arm, abb, time_column, f"{path} line {header_line}")
-        cols, width = columns.index, len(head)
-        labels: list[str] = []
-        values: list[list[float]] = []
-        seen = 0
-
-        def flush() -> PoseChunk:
-            arr = np.array(values, dtype=float).reshape(-1, len(cols))
-            q = arr[:, :nq] if radians else np.radians(arr[:, :nq])
-            return PoseChunk(list(labels), q, arr[:, nq] if columns.timed else None)
-
-        try:
-            for n, line in lines:
-                text = line.strip()
-                if not text or text.startswith("#"):
+            for line in _lines(handle):
+                n += 1
+                cells, problem = _cells(line)
+                if problem is None and not cells:  # a blank line or a comment
                     continue
-                cells = _cells(line.rstrip("\r\n"))
-                problem = None
-                if len(cells) != width:
+                if problem is None and columns is None:  # the header
+                    columns = _columns(cells, arm, abb, time_column, f"{path} line {n}")
+                    cols, width = columns.index, len(cells)
+                    continue
+                if problem is None and len(cells) != width:
                     problem = f"{len(cells)} values, but the header has {width} columns"
-                else:
+                elif problem is None:
                     row = []
                     for c, name in zip(cols, columns.names, strict=True):
                         try:
                             row.append(float(cells[c]))
                         except ValueError:
-                            problem = f"{name.lower()}: {cells[c].strip()!r} is not a number"
+                            problem = f"{name.lower()}: {_value(cells[c])} is not a number"
                             break
                     else:
-                        if not all(math.isfinite(v) for v in row):
-                            problem = _not_finite(np.array(row), [m.lower() for m in columns.names], nq)
+                        if _first_bad(np.array([row]), nq, radians) is not None:
+                            problem = _not_finite(
+                                np.array(row), [m.lower() for m in columns.names], nq, radians
+                            )
                 if problem is not None:
                     if values:
                         yield flush()
@@ -244,11 +314,17 @@ def _csv_chunks(
         except UnicodeDecodeError as exc:
             if values:
                 yield flush()
-            raise UsageError(f"{path}: cannot read past line {n}: {exc}") from None
-        if values:
-            yield flush()
-        if seen == 0:
-            raise UsageError(f"{path}: no poses after the header")
+            if n == 0:
+                raise UsageError(f"{path}: not UTF-8 text ({exc.reason}): not a CSV file of poses") from None
+            raise UsageError(f"{path}: cannot read past line {n}: not UTF-8 text ({exc.reason})") from None
+        except OSError as exc:
+            raise UsageError(f"{path}: cannot read past line {n} ({exc.strerror or exc})") from None
+    if columns is None:
+        raise UsageError(f"{path}: empty (expected a header q1..q{nq} and one pose a row)")
+    if values:
+        yield flush()
+    if seen == 0:
+        raise UsageError(f"{path}: no poses after the header")
 
 
 def iter_pose_chunks(
@@ -266,27 +342,35 @@ def iter_pose_chunks(
     values in radians (the file's in degrees unless ``radians``), chain order. With ``abb``, a
     header naming q1..q7 is an error (the two say different orders). Raises :class:`UsageError`
     naming the file (and line or row)."""
-    path = Path(path_text)
-    if not path.is_file():
-        raise UsageError(f"{path}: no such file")
+    path = _checked(path_text)
     if path.suffix.lower() == ".npy":
         yield from _npy_chunks(path, radians, arm, rows, abb, time_column)
     else:
         yield from _csv_chunks(path, radians, arm, rows, time_column, abb)
 
 
-def count_poses(path_text: str) -> int | None:
-    """About how many poses the file holds (for a progress bar): a ``.npy``'s rows, a ``.csv``'s
-    non-empty lines minus the header; None if it cannot tell."""
-    path = Path(path_text)
+def _checked(path_text: str) -> Path:
+    """The pose file's path, checked by :func:`yumi_pin.files.input_file`."""
     try:
+        return input_file(path_text, "pose file")
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def count_poses(path_text: str) -> int | None:
+    """About how many poses the file holds (for a progress bar): a ``.npy``'s rows (from its header,
+    checked as :func:`iter_pose_chunks` checks it), a ``.csv``'s lines minus the header; None if it
+    cannot tell (the file is refused: :func:`iter_pose_chunks` says why)."""
+    try:
+        path = _checked(path_text)
         if path.suffix.lower() == ".npy":
-            data = np.load(path, mmap_mode="r", allow_pickle=False)
-            return int(data.shape[0]) if data.ndim else 1
-        lines = 0
+            shape, dtype = npy_header(path)
+            return 1 if not shape or (len(shape) == 1 and dtype.names is None) else shape[0]
+        lines = returns = 0
         with path.open("rb") as handle:
             while block := handle.read(1 << 24):
                 lines += block.count(b"\n")
-        return max(lines - 1, 0)
-    except (OSError, ValueError, IndexError):
+                returns += block.count(b"\r")
+        return max((lines or returns) - 1, 0)  # a file of old Mac line ends has only returns
+    except (UsageError, ValueError, OSError):
         return None

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 import numpy as np
 
 from yumi_pin.cli.args import UsageError, add_arm, arm_of, fixed
+from yumi_pin.cli.json_output import dumps
 from yumi_pin.singularities import LowestRank, lowest_rank
 
 __all__ = ["MAX_STARTS", "add_commands"]
@@ -86,7 +86,7 @@ def _cmd_lowest_rank(args: argparse.Namespace) -> int:
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     if args.json:
-        print(json.dumps(result.to_dict()))
+        print(dumps(result.to_dict()))
         return 0
     print("\n".join(_text(result, arm.title)))
     return 0

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 
 import numpy as np
 
@@ -11,6 +10,8 @@ from yumi_pin.cli.args import UsageError, add_arm, add_tol, arm_of, fixed, parse
 from yumi_pin.cli.batch import add_batch_options, classify_file
 from yumi_pin.cli.batch_output import FORMATS
 from yumi_pin.cli.joint_order import JointOrder, add_joint_values
+from yumi_pin.cli.json_output import dumps
+from yumi_pin.cli.limits import check_limits
 from yumi_pin.seed import tables
 from yumi_pin.singularities import Classification, classify
 
@@ -21,7 +22,7 @@ def _cmd_tables(args: argparse.Namespace) -> int:
     rows = tables(tol_deg=args.tol_deg)
     failed = [row.case for row in rows if not row.agrees]
     if args.json:
-        print(json.dumps([row.to_dict() for row in rows]))
+        print(dumps([row.to_dict() for row in rows]))
         return 1 if failed else 0
     print("The seed's example poses (Tables 2-3, category C, Fig. 4), classified by yumi-pin.")
     print(f"rank, cases: at the exactly singular pose classified, within {args.tol_deg:g} deg (joint-space")
@@ -33,7 +34,7 @@ def _cmd_tables(args: argparse.Namespace) -> int:
     print(f"{head} seed's condition")
     print(f"{'':<5} {'seed':>4} {'ours':>4}")
     for row in rows:
-        dist = "-" if row.distance_deg is None else f"{row.distance_deg:.3f}"
+        dist = "-" if row.distance_deg is None else fixed(row.distance_deg, 3)
         found = ", ".join(row.cases) or ("none" if row.rank == 6 else "singular, unlisted")
         ok = "yes" if row.agrees else "NO"
         cells = f"{row.case:<5} {row.seed_rank:>4} {row.rank:>4} {found:<24} {dist:>7} {row.sv_ratio:>9.1e}"
@@ -50,7 +51,7 @@ def _classification_text(result: Classification, order: JointOrder) -> list[str]
     """What ``classify`` prints for one pose: degrees, millimetres; joint values in ``order``."""
     lines = [f"{order.heading() + ':':<15} {'  '.join(fixed(v) for v in np.degrees(order.shown(result.q)))}"]
     if not result.singular:
-        far = "none found" if result.distance_deg is None else f"{result.distance_deg:.3f} deg away"
+        far = "none found" if result.distance_deg is None else f"{fixed(result.distance_deg, 3)} deg away"
         lines.append(
             f"regular (rank 6): no exactly singular pose within {result.tol_deg:g} deg (nearest: {far})"
         )
@@ -64,7 +65,7 @@ def _classification_text(result: Classification, order: JointOrder) -> list[str]
         kind = f"not one of {whose} cases (listed: false)"
     lines.append(f"singular, rank {result.rank}: {kind}")
     where = f"ABB {order.span}, deg" if order.abb else "deg"
-    lines.append(f"  exactly singular pose classified, {result.distance_deg:.4f} deg away ({where}):")
+    lines.append(f"  exactly singular pose classified, {fixed(result.distance_deg, 4)} deg away ({where}):")
     lines.append(f"    {'  '.join(fixed(v) for v in np.degrees(order.shown(result.nearest)))}")
     numbers = ", seed joint numbers" if order.abb else ""
     lines.append(f"  dependent joint axes there (circuits{numbers}):")
@@ -73,12 +74,12 @@ def _classification_text(result: Classification, order: JointOrder) -> list[str]
     for w in result.lost_motion:
         if w.axis is None:
             lines.append(
-                f"    pure moment about {'  '.join(f'{v:.4f}' for v in w.moment)}: a rotation is lost"
+                f"    pure moment about {'  '.join(fixed(v, 4) for v in w.moment)}: a rotation is lost"
             )
         else:
             p = "  ".join(fixed(v * 1000, 2) for v in w.axis.point)
-            d = "  ".join(f"{v:.4f}" for v in w.axis.direction)
-            lines.append(f"    axis through ({p}) along ({d}), pitch {w.pitch * 1000:.2f} mm")
+            d = "  ".join(fixed(v, 4) for v in w.axis.direction)
+            lines.append(f"    axis through ({p}) along ({d}), pitch {fixed(w.pitch * 1000, 2)} mm")
     return lines
 
 
@@ -92,14 +93,14 @@ def _cmd_classify(args: argparse.Namespace) -> int:
     if args.output is not None or kind not in (None, "table", "json"):
         raise UsageError("--output and --format csv/jsonl are for --file; one pose prints text or --json")
     order = JointOrder.of(args, arm)
+    q = parse_pose(args.q, args.rad, arm, abb=order.abb)
+    check_limits(args, arm, q)
     try:
-        result = classify(parse_pose(args.q, args.rad, arm, abb=order.abb), tol_deg=args.tol_deg, arm=arm)
+        result = classify(q, tol_deg=args.tol_deg, arm=arm)
     except ValueError as exc:  # an arm of fewer than six joints
         raise UsageError(str(exc)) from None
     if kind == "json":
-        print(
-            json.dumps(order.annotate(result.to_dict(), {"q_deg": result.q, "nearest_deg": result.nearest}))
-        )
+        print(dumps(order.annotate(result.to_dict(), {"q_deg": result.q, "nearest_deg": result.nearest})))
         return 0
     print("\n".join(_classification_text(result, order)))
     return 0

@@ -8,25 +8,32 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 
+from yumi_pin.arms import YUMI
 from yumi_pin.cli.args import (
     UsageError,
     accept_negative_numbers,
     add_reference,
     add_tol,
     non_negative,
+    one_line,
     parse_pose,
     parse_reference,
     port,
 )
 from yumi_pin.cli.joint_order import add_abb
+from yumi_pin.cli.limits import add_strict_limits, check_limits, flush_warnings
 from yumi_pin.errors import RepresentationSingularityError
+from yumi_pin.files import output_file, output_folder
 from yumi_pin.redundancy import CONVENTIONS
 from yumi_pin.seed import paper_examples
 from yumi_pin.tolerances import TOL_DEG
 
 __all__ = ["add_commands"]
+
+#: The longest ``show --timeout`` (s): about a year, well inside what ``time.sleep`` takes (its
+#: limit is the platform's, near 9.2e9 s on Linux, and 1e10 raises OverflowError).
+MAX_TIMEOUT: float = 3.2e7
 
 
 def _viz():
@@ -59,8 +66,10 @@ def _scene_for(args: argparse.Namespace):
         raise UsageError("say what to show: a case (e.g. A2a, C, Fig4), a figure (e.g. fig3) or --deg Q1..Q7")
     try:
         if args.deg is not None:
+            q = parse_pose(args.deg, radians=False, abb=args.abb)
+            check_limits(args, YUMI, q)
             return viz.pose_scene(
-                parse_pose(args.deg, radians=False, abb=args.abb),
+                q,
                 tol_deg=args.tol_deg,
                 conventions=conventions,
                 reference=reference,
@@ -88,14 +97,20 @@ def _cmd_show(args: argparse.Namespace) -> int:
     viz = _viz()
     if args.html is not None and not args.html.strip():
         raise UsageError("--html needs a file name")
+    if args.html is not None:
+        try:
+            output_file(args.html, "--html")  # before the scene is drawn
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
     scene = _scene_for(args)
     if args.html is not None:
         try:
             path = viz.write_html(scene, args.html)
-        except OSError as exc:
-            raise UsageError(f"cannot write {args.html}: {exc.strerror or exc}") from None
-        print(f"wrote {path} ({scene.title}; one self-contained page, open it in a browser)")
+        except (OSError, ValueError) as exc:
+            raise UsageError(f"cannot write {args.html}: {getattr(exc, 'strerror', None) or exc}") from None
+        print(f"wrote {one_line(str(path))} ({scene.title}; one self-contained page, open it in a browser)")
         return 0
+    flush_warnings(args)  # before serving, which ends only with the timeout or Ctrl-C
     try:
         server = viz.MeshcatServer(port=args.port)
     except RuntimeError as exc:
@@ -121,9 +136,10 @@ def _cmd_gallery(args: argparse.Namespace) -> int:
     viz = _viz()
     if not args.out.strip():
         raise UsageError("--out needs a folder name")
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise UsageError(f"{out} exists and is not a folder")
+    try:
+        out = output_folder(args.out, "--out folder")
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
     try:
         written = viz.write_gallery(out, args.only or None, thumbnails=args.thumbnails)
     except (ValueError, RuntimeError) as exc:
@@ -156,6 +172,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "--deg", nargs="+", metavar="Q", help="q1..q7 in degrees (ABB's order with --abb), instead of CASE"
     )
     add_abb(p, help="--deg's values are in ABB's order: axes 1..6 then axis 7 (rax_1..rax_6, eax_a)")
+    add_strict_limits(p)
     p.add_argument(
         "--html", metavar="FILE", help="write a self-contained HTML page and exit (no server left running)"
     )
@@ -174,7 +191,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="web port of the server, 1-65535 (default: first free from 7000)",
     )
     p.add_argument(
-        "--timeout", type=non_negative("seconds"), metavar="SECONDS", help="stop serving after this long"
+        "--timeout",
+        type=non_negative("seconds", high=MAX_TIMEOUT),
+        metavar="SECONDS",
+        help=f"stop serving after this long (at most {MAX_TIMEOUT:g} s, about a year)",
     )
     p.set_defaults(func=_cmd_show)
 

@@ -29,6 +29,7 @@ from yumi_pin.geometry.lines import (
 )
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.tolerances import RELATION_RTOL
+from yumi_pin.validation import relative
 from yumi_pin.vocabulary import RelationKind
 
 __all__ = ["KINDS", "LineRelation", "describe"]
@@ -88,8 +89,17 @@ def describe(axes: Sequence[int], lines: Sequence[Line], rtol: float = RELATION_
     ``rtol`` is the angle tolerance (rad) and, times the lines' spread, the length tolerance.
     Meant for exactly singular poses, where the relations hold to rounding error.
     """
+    rtol = relative(rtol)
+    if isinstance(axes, str | bytes) or not hasattr(axes, "__iter__"):
+        raise ValueError(f"axes must be joint numbers (1-based), got {axes!r:.60}")
+    if isinstance(lines, str | bytes) or not hasattr(lines, "__iter__"):
+        raise ValueError(f"lines must be Line objects, one per axis, got {lines!r:.60}")
     axes = tuple(axes)
     lines = list(lines)
+    if not lines or not all(isinstance(x, Line) for x in lines):
+        raise ValueError("lines must be one or more Line objects (yumi_pin.Line), one per axis")
+    if not all(isinstance(a, int | np.integer) and not isinstance(a, bool) for a in axes):
+        raise ValueError(f"axes must be joint numbers (1-based whole numbers), got {axes!r:.60}")
     if len(axes) != len(lines):
         raise ValueError("axes and lines must have the same length")
     g = LineTests(lines, rtol)

@@ -7,6 +7,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from yumi_pin.tolerances import GIMBAL_TOL
+from yumi_pin.validation import rotation as validated_rotation
 
 __all__ = ["cross3", "matrix_to_quaternion", "matrix_to_rpy"]
 
@@ -32,7 +33,7 @@ def matrix_to_rpy(rotation: ArrayLike) -> np.ndarray:
     Pinocchio's ``rpy.matrixToRpy``, except at pitch = +-90 deg (where only yaw -+ roll is defined)
     roll is set to 0, as RobotStudio reports tool0 at the zero position: (0, 90, 0) deg.
     """
-    r, p, y = pin.rpy.matrixToRpy(np.asarray(rotation, dtype=float))
+    r, p, y = pin.rpy.matrixToRpy(validated_rotation(rotation))
     if abs(abs(p) - np.pi / 2) < GIMBAL_TOL:
         y = y - r if p > 0 else y + r
         y, r = float(np.arctan2(np.sin(y), np.cos(y))), 0.0
@@ -41,6 +42,6 @@ def matrix_to_rpy(rotation: ArrayLike) -> np.ndarray:
 
 def matrix_to_quaternion(rotation: ArrayLike) -> np.ndarray:
     """The unit quaternion ``(w, x, y, z)`` of a rotation matrix, with ``w >= 0`` (RobotStudio's order)."""
-    x, y, z, w = pin.Quaternion(np.asarray(rotation, dtype=float)).coeffs()
+    x, y, z, w = pin.Quaternion(validated_rotation(rotation)).coeffs()
     wxyz = np.array([w, x, y, z])
     return -wxyz if w < 0 else wxyz

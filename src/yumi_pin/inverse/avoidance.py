@@ -60,7 +60,8 @@ class Escape:
     ``category``: the seed's category of ``start`` (A, B, C, None if not a listed case);
     ``pose_error``: tool0 position (m) plus rotation (rad) error of q; ``reason``: why not escaped,
     or why the answer is another solution; ``attempts``: each self-motion tried and the joint motion
-    (rad) it needed to reach the clearance, None where it did not.
+    (rad) it needed to reach the clearance, None where it did not; ``within_limits`` and
+    ``start_within_limits``: whether ``q`` and ``start`` are within the arm's joint limits.
     """
 
     q: np.ndarray
@@ -74,6 +75,8 @@ class Escape:
     pose_error: float
     reason: str | None = None
     attempts: Mapping[str, float | None] = field(default_factory=dict)
+    within_limits: bool = True
+    start_within_limits: bool = True
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "q", read_only(self.q))
@@ -163,6 +166,8 @@ def escape(
             pose_error=_pose_error(qn, pose, arm),
             reason=reason,
             attempts=attempts,
+            within_limits=arm.within_limits(qn),
+            start_within_limits=arm.within_limits(start),
         )
 
     if d0 >= clearance:

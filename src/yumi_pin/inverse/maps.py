@@ -29,7 +29,7 @@ from yumi_pin.inverse.results import IKSolution
 from yumi_pin.inverse.search import wrap
 from yumi_pin.inverse.solver import solve
 from yumi_pin.singularities import ConfigLabel
-from yumi_pin.validation import positive
+from yumi_pin.validation import callback, positive
 
 __all__ = ["ArmAngleInterval", "ArmAngleMap", "BestArmAngle", "MapSample", "arm_angle_map", "best_arm_angle"]
 
@@ -155,6 +155,7 @@ def _edge(p: Problem, prep, config, inside: float, outside: float) -> float:
 
 def _sweep(p: Problem, prep, step: float, with_distance: bool, progress: Callable | None) -> ArmAngleMap:
     n = max(8, math.ceil(2 * math.pi / step))
+    progress = callback(progress)
     psis = -math.pi + 2 * math.pi * np.arange(n) / n
     per_sample: list[dict[ConfigLabel, IKSolution]] = []
     for k, psi in enumerate(psis):
@@ -280,8 +281,8 @@ def nearest_feasible(p: Problem, prep) -> tuple[str, float | None]:
         if edges:
             nearest = float(wrap(min(edges, key=lambda e: abs(e - p.psi))))
             return (
-                f"no solution{where} at arm angle {math.degrees(p.psi):.4f} deg; the nearest arm "
-                f"angle with one is {math.degrees(nearest):.4f} deg",
+                f"no solution{where} at arm angle {round(math.degrees(p.psi), 4) + 0.0:.4f} deg; the "
+                f"nearest arm angle with one is {round(math.degrees(nearest), 4) + 0.0:.4f} deg",
                 nearest,
             )
     if p.config is None:
@@ -323,6 +324,10 @@ def best_arm_angle(
         if amap is not None
         else arm_angle_map(pose, convention, reference, True, config, step, True, arm=arm)
     )
+    if not isinstance(m, ArmAngleMap):
+        raise ValueError(
+            f"amap must be an ArmAngleMap (arm_angle_map's result) or None, got {type(m).__name__}"
+        )
     if not m.within_limits or not m.with_distances:
         raise ValueError("best_arm_angle needs a map within the joint limits with singular distances")
     samples = [s for s in m.samples if config is None or tuple(s.config) == tuple(config)]

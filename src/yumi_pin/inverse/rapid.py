@@ -345,7 +345,7 @@ def format_robtarget(
         raise RapidError("robtarget: the pose's rotation is not a rotation matrix (within 1e-6)")
     if not _real(arm_angle):
         raise RapidError(f"robtarget: the arm angle must be a finite number (radians), got {arm_angle!r}")
-    conf = tuple(conf)
+    conf = tuple(conf) if isinstance(conf, list | tuple | np.ndarray) else (conf,)  # None, 1: refused below
     if len(conf) != 4 or not all(_real(c, integer=True) for c in conf):
         raise RapidError(f"robtarget: conf must be 4 integers (cf1, cf4, cf6, cfx), got {conf!r}")
     quat = matrix_to_quaternion(r)

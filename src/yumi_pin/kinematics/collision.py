@@ -26,7 +26,7 @@ import pinocchio as pin
 from yumi_pin.arms import Arm, resolve, urdf_string
 from yumi_pin.kinematics.model import arm_model, memo
 from yumi_pin.kinematics.stacked import is_stack, joint_stack
-from yumi_pin.validation import joint_vector
+from yumi_pin.validation import joint_vector, whole
 
 __all__ = [
     "SAMPLES",
@@ -41,6 +41,8 @@ __all__ = [
 #: Poses sampled within the limits to find the pairs that never (or always) collide: MoveIt's
 #: setup assistant's default.
 SAMPLES: int = 10_000
+#: The most poses :func:`disabled_pairs` samples: 10 million take about 20 minutes.
+MAX_SAMPLES = 10_000_000
 
 
 @dataclass(frozen=True)
@@ -103,8 +105,8 @@ def disabled_pairs(arm: Arm | None = None, samples: int = SAMPLES, seed: int = 0
     about a second per 10,000 samples; deterministic for a given ``seed``. Chain order, base first.
     """
     arm = resolve(arm)
-    if not isinstance(samples, int) or samples < 1:
-        raise ValueError(f"samples must be a positive whole number, got {samples!r}")
+    samples = whole(samples, "samples", 1, MAX_SAMPLES)
+    seed = whole(seed, "seed", 0, 2**63 - 1)
     model = arm_model(arm)
     data = model.createData()
     geometry = _geometry(arm, model)

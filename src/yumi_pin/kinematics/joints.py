@@ -20,6 +20,7 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.kinematics.state import State, arm_and_q
+from yumi_pin.validation import bounded_joints, real_array
 
 __all__ = [
     "AbbJoints",
@@ -150,6 +151,7 @@ def from_abb(axes_1_to_6: ArrayLike, eax_a: ArrayLike | None = None, *, arm: Arm
             f"eax_a must be {want} to go with axes_1_to_6 of shape {axes.shape}, got shape {ext.shape}"
         )
     _finite(ext, "eax_a", None)
+    _bounded(ext, "eax_a", None)
     return from_abb_order(np.concatenate([axes, ext[..., None]], axis=-1), arm=arm)
 
 
@@ -198,13 +200,7 @@ def _joint_values(q: ArrayLike | State, arm: Arm | None) -> tuple[Arm, np.ndarra
 def _real(value: object, name: str) -> np.ndarray:
     """``value`` as a float array; ``ValueError`` unless it holds real numbers (no complex, object,
     strings or bools: ``np.asarray(..., dtype=float)`` would take a string or drop an imaginary part)."""
-    try:
-        arr = np.asarray(value)
-    except (TypeError, ValueError) as exc:  # a ragged list
-        raise ValueError(f"{name} must be an array of numbers (radians): {exc}") from None
-    if arr.dtype.kind not in "iuf":
-        raise ValueError(f"{name} must be real numbers (radians), got an array of dtype {arr.dtype}")
-    return arr.astype(float)
+    return real_array(value, name)
 
 
 def _stack(value: object, name: str, width: int, what: str, labels: tuple[str, ...]) -> np.ndarray:
@@ -215,6 +211,7 @@ def _stack(value: object, name: str, width: int, what: str, labels: tuple[str, .
             f"{name} must be {width} {what}, or an (N, {width}) stack of them; got shape {arr.shape}"
         )
     _finite(arr, name, labels)
+    _bounded(arr, name, labels)
     return arr
 
 
@@ -226,3 +223,11 @@ def _finite(arr: np.ndarray, name: str, labels: tuple[str, ...] | None) -> None:
     at = f"{name}[{', '.join(map(str, where))}]" if where else name
     label = f" ({labels[where[-1]]})" if labels and where else ""
     raise ValueError(f"{at}{label} is {arr[where]}: joint values must be finite numbers (radians)")
+
+
+def _bounded(arr: np.ndarray, name: str, labels: tuple[str, ...] | None) -> None:
+    def where(ix: tuple[int, ...]) -> str:
+        at = f"{name}[{', '.join(map(str, ix))}]" if ix else name
+        return at + (f" ({labels[ix[-1]]})" if labels and ix else "")
+
+    bounded_joints(arr, where)

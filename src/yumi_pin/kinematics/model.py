@@ -21,6 +21,7 @@ from typing import TypeVar
 import pinocchio as pin
 
 from yumi_pin.arms import Arm, resolve, urdf_string
+from yumi_pin.files import input_file
 
 __all__ = [
     "SRDF_PATH",
@@ -89,12 +90,13 @@ def build_model(arm: Arm | None = None) -> pin.Model:
 def load_model(path: str | Path | None = None, arm: Arm | None = None) -> pin.Model:
     """A new Pinocchio model from the URDF file ``path`` (default: the arm's committed file, or its
     generated URDF), with the arm's DH frames F0..Fn added. The file's link names must be the
-    arm's (``base_link``, ``link_1`` ..)."""
+    arm's (``base_link``, ``link_1`` ..). A path that is no readable file (missing, a folder ...)
+    is a ValueError saying so (:func:`yumi_pin.files.input_file`), before Pinocchio reads it."""
     arm = resolve(arm)
     path = path if path is not None else urdf_path(arm)
     if path is None:
         return build_model(arm)
-    model = pin.buildModelFromUrdf(str(path))
+    model = pin.buildModelFromUrdf(str(input_file(path, "URDF")))
     _add_dh_frames(model, arm)
     return model
 

@@ -8,6 +8,7 @@ from numpy.typing import ArrayLike
 from yumi_pin.arms import Arm
 from yumi_pin.kinematics.state import State, as_state
 from yumi_pin.tolerances import NULL_SPACE_RTOL
+from yumi_pin.validation import relative
 
 __all__ = ["null_space"]
 
@@ -22,6 +23,7 @@ def null_space(q: ArrayLike | State, rtol: float = NULL_SPACE_RTOL, *, arm: Arm 
     form, whose component i is ``(-1)**(i+1) det(J without joint i)``; so for YuMi its joint-3
     component has the sign of ``det J_-3`` (:func:`yumi_pin.config_label`).
     """
+    rtol = relative(rtol)
     state = as_state(q, arm)
     j = state.screws
     _, s, vt = np.linalg.svd(j)

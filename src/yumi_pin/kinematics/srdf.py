@@ -14,8 +14,10 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.kinematics.collision import SAMPLES, DisabledPair, disabled_pairs
+from yumi_pin.files import output_file
+from yumi_pin.kinematics.collision import MAX_SAMPLES, SAMPLES, DisabledPair, disabled_pairs
 from yumi_pin.kinematics.model import srdf_path
+from yumi_pin.validation import whole
 
 __all__ = ["GROUP", "REFERENCE", "read_disabled_pairs", "srdf_string", "write_srdf"]
 
@@ -29,6 +31,7 @@ def srdf_string(arm: Arm | str | None = None, samples: int = SAMPLES, seed: int 
     """The SRDF of ``arm`` (default YuMi) as a string; for the shipped arms exactly the committed
     file (``samples`` poses from ``seed`` find the never-colliding pairs; about a second per 10,000)."""
     arm = resolve(arm)
+    samples, seed = whole(samples, "samples", 1, MAX_SAMPLES), whole(seed, "seed", 0, 2**63 - 1)
     robot = ET.Element("robot", name=arm.urdf_name or arm.name)
     robot.append(
         ET.Comment(
@@ -50,10 +53,16 @@ def srdf_string(arm: Arm | str | None = None, samples: int = SAMPLES, seed: int 
 
 
 def write_srdf(path: str | Path, arm: Arm | str | None = None) -> Path:
-    """Write :func:`srdf_string` of ``arm`` to ``path`` (parent folders are created); return the path."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(srdf_string(arm), encoding="utf-8")
+    """Write :func:`srdf_string` of ``arm`` to ``path`` (parent folders are created); return the path.
+    ``ValueError`` naming the problem for a path that cannot be written
+    (:func:`yumi_pin.files.output_file`)."""
+    path = output_file(path, "SRDF", parents=True)
+    text = srdf_string(arm)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise ValueError(f"cannot write {path}: {exc.strerror or exc}") from None
     return path
 
 

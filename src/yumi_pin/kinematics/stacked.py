@@ -18,6 +18,7 @@ from yumi_pin.arms import Arm, resolve
 from yumi_pin.arms.dh import exact_cos_sin
 from yumi_pin.geometry import cross3
 from yumi_pin.immutable import read_only
+from yumi_pin.validation import joint_stack as validated_stack
 
 __all__ = [
     "AxisStack",
@@ -48,26 +49,7 @@ def joint_stack(q: ArrayLike, arm: Arm | None = None) -> np.ndarray:
     ``ValueError`` naming the first bad row (0-based) and joint when a value is not finite, and the
     shape when it is not (N, n).
     """
-    arm = resolve(arm)
-    try:
-        arr = np.asarray(q, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(
-            f"a stack of poses must be an (N, {arm.nq}) array of numbers (radians): {exc}"
-        ) from None
-    if arr.ndim != 2 or arr.shape[1] != arm.nq:
-        raise ValueError(
-            f"a stack of poses must be an (N, {arm.nq}) array (one row q1..q{arm.nq} per pose), "
-            f"got shape {arr.shape}"
-        )
-    bad = ~np.isfinite(arr)
-    if bad.any():
-        row, col = np.argwhere(bad)[0]
-        raise ValueError(
-            f"pose {row} (0-based) is not finite: q{col + 1}={arr[row, col]} "
-            f"({int(bad.any(axis=1).sum())} such rows)"
-        )
-    return arr
+    return validated_stack(q, resolve(arm).nq)
 
 
 @dataclass(frozen=True)

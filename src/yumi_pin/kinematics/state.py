@@ -33,6 +33,9 @@ from yumi_pin.validation import positive
 
 __all__ = ["State", "arm_and_q", "as_state"]
 
+#: The shortest characteristic length taken (m): dividing by a subnormal one gave infinities.
+LENGTH_FLOOR: float = 1e-9
+
 
 class State:
     """The kinematics of ``arm`` (default YuMi) at the joint values ``q`` (radians, chain order).
@@ -187,6 +190,10 @@ class State:
         """:meth:`jacobian` about the base origin with its linear rows divided by ``length`` (m; default:
         the arm's characteristic length). A new array."""
         length = self.arm.length if length is None else positive(length, "length", "metres")
+        if length < LENGTH_FLOOR:  # a subnormal length made infinities
+            raise ValueError(
+                f"length must be a positive number of metres, at least {LENGTH_FLOOR:g}, got {length!r}"
+            )
         j = np.array(self._world)
         j[:3] /= length
         return np.vstack([j[3:], j[:3]]) if angular_first else j

@@ -43,6 +43,7 @@ from yumi_pin.immutable import read_only
 from yumi_pin.kinematics import State, as_state
 from yumi_pin.kinematics.stacked import is_stack
 from yumi_pin.tolerances import REPRESENTATION_TOL, SEED_SIGN_TOL
+from yumi_pin.validation import direction
 from yumi_pin.vocabulary import Convention, Reference
 
 __all__ = [
@@ -79,18 +80,7 @@ def reference_direction(reference: str | ArrayLike) -> np.ndarray:
             raise ValueError(
                 f"unknown reference {reference!r}; use one of z, y, axis1 or a 3-vector"
             ) from None
-    try:
-        v = np.asarray(reference, dtype=float)
-    except (TypeError, ValueError):
-        message = f"a reference direction must be z, y, axis1 or 3 numbers, not {reference!r}"
-        raise ValueError(message) from None
-    if v.shape != (3,) or not np.all(np.isfinite(v)):
-        raise ValueError(f"a reference direction must be 3 finite numbers, got {reference!r}")
-    scale = float(np.max(np.abs(v)))
-    if scale == 0.0:
-        raise ValueError("a reference direction must not be the zero vector")
-    v = v / scale  # any non-zero length is a direction; scaling first keeps 1e300 and 1e-300 finite
-    return v / np.linalg.norm(v)
+    return direction(reference, "a reference direction")
 
 
 def convention_of(convention: str) -> Convention:

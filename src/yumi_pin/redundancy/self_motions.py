@@ -25,8 +25,16 @@ from yumi_pin.redundancy.arm_angles import (
     augmented_jacobian,
     convention_of,
 )
-from yumi_pin.tolerances import LOCKED_RATE, MOVE_MIN_STEP, MOVE_TOL, STUCK_REASON_TOL
-from yumi_pin.validation import finite, positive
+from yumi_pin.tolerances import (
+    LOCKED_RATE,
+    MOVE_MAX_STEP_FLOOR,
+    MOVE_MAX_STEPS,
+    MOVE_MIN_STEP,
+    MOVE_TOL,
+    MOVE_TOL_FLOOR,
+    STUCK_REASON_TOL,
+)
+from yumi_pin.validation import at_least, finite
 
 __all__ = ["arm_angle_rate", "move_arm_angle", "self_motion"]
 
@@ -139,7 +147,10 @@ def move_arm_angle(
     Follows the arm-angle self-motion from ``q`` in steps of at most ``max_step`` of arm angle,
     each predicted with :func:`self_motion` and corrected by Newton's method on the augmented
     Jacobian until the tool0 pose error (``log6``, m and rad) and the arm-angle error are below
-    ``tol``; a step that does not converge is halved. The result may leave the joint limits
+    ``tol``; a step that does not converge is halved. It stops when the change is made, when a step
+    halves below ``MOVE_MIN_STEP`` (1e-7 rad), or after ``MOVE_MAX_STEPS`` (2,000) steps;
+    ``max_step`` is at least ``MOVE_MAX_STEP_FLOOR`` (1e-4 rad) and ``tol`` at least 1e-15
+    (:mod:`yumi_pin.tolerances`). The result may leave the joint limits
     (check with :func:`yumi_pin.within_limits`). Raises :class:`ArmAngleError` (or a subclass),
     saying how far it got and why, if the path meets a singularity or the arm angle cannot reach
     the target on this branch of the self-motion (it has an extremum at an augmentation singularity).
@@ -147,13 +158,15 @@ def move_arm_angle(
     state = _one_redundant(as_state(q, arm))
     convention = convention_of(convention)
     delta = finite(delta, "the arm-angle change", "radians")
-    max_step = positive(max_step, "max_step", "radians")
-    tol = positive(tol, "tol", "metres and radians")
+    max_step = at_least(max_step, MOVE_MAX_STEP_FLOOR, "max_step", "radians")
+    tol = at_least(tol, MOVE_TOL_FLOOR, "tol", "metres and radians")
     data = pin.Data(state.model)  # this call's own workspace
     target_pose = pin.SE3(state.fk)
     start = arm_angle(state, convention, reference)
     done, step = 0.0, max_step
-    while abs(delta - done) > 0.0:
+    for _ in range(MOVE_MAX_STEPS):
+        if abs(delta - done) == 0.0:
+            break
         h = math.copysign(min(step, abs(delta - done)), delta)
         goal = start + done + h
         try:
@@ -176,5 +189,11 @@ def move_arm_angle(
             raise ArmAngleError(
                 f"moved the arm angle by {math.degrees(done):.3f} of {math.degrees(delta):.3f} deg, then: "
                 f"{reason or _why_stuck(state, convention, reference)}"
+            )
+    else:
+        if abs(delta - done) > 0.0:
+            raise ArmAngleError(
+                f"moved the arm angle by {math.degrees(done):.3f} of {math.degrees(delta):.3f} deg in "
+                f"{MOVE_MAX_STEPS} steps of at most {max_step:g} rad, then gave up: take a larger max_step"
             )
     return np.array(state.q)

@@ -81,6 +81,8 @@ def paper_examples() -> tuple[PaperExample, ...]:
 
 def paper_example(case: str) -> PaperExample:
     """The example of ``case`` (e.g. ``"A2a"``, ``"C"``, ``"Fig4"``); case-insensitive."""
+    if not isinstance(case, str):
+        raise ValueError(f"case must be a case label such as 'A2a' (a str), got {case!r:.60}")
     for example in paper_examples():
         if example.case.lower() == case.lower():
             return example

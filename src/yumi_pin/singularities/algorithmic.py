@@ -51,7 +51,8 @@ class AlgorithmicSingularities:
     """The algorithmic singularities at a pose: behaves like the tuple of their ``names``.
 
     ``measures`` maps every name of :data:`ALGORITHMIC_NAMES` to its measure (0 = exactly there),
-    ``tol`` is the tolerance used, ``convention``/``reference`` the arm angle's.
+    ``tol`` is the tolerance used, ``convention``/``reference`` the arm angle's;
+    ``within_limits``: whether the pose is within the arm's joint limits.
     """
 
     names: tuple[AlgorithmicName, ...]
@@ -59,6 +60,7 @@ class AlgorithmicSingularities:
     tol: float
     convention: str
     reference: str | tuple[float, ...]
+    within_limits: bool = True
 
     def __contains__(self, name: object) -> bool:
         return name in self.names
@@ -76,6 +78,7 @@ class AlgorithmicSingularities:
             "tol": self.tol,
             "convention": str(self.convention),
             "reference": str(self.reference) if isinstance(self.reference, str) else list(self.reference),
+            "within_limits": self.within_limits,
         }
 
 
@@ -120,4 +123,5 @@ def algorithmic_singularities(
         tol=tol,
         convention=convention,
         reference=ref,
+        within_limits=state.arm.within_limits(state.q),
     )

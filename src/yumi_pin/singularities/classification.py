@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike
 
-from yumi_pin.arms import Arm
+from yumi_pin.arms import Arm, resolve
 from yumi_pin.geometry import LineRelation, describe
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.kinematics import State, as_state
@@ -36,7 +36,7 @@ from yumi_pin.singularities.dependencies import balanced_screws, circuits, screw
 from yumi_pin.singularities.nearest import nearest_singular, nearest_with_circuits
 from yumi_pin.singularities.projection import Projection
 from yumi_pin.singularities.wrench import Wrench, lost_motion
-from yumi_pin.tolerances import DISTANCE_FLOOR, TOL
+from yumi_pin.tolerances import DISTANCE_FLOOR, MAX_TOL, TOL
 from yumi_pin.validation import non_negative
 
 __all__ = ["Classification", "classify", "tolerance"]
@@ -67,7 +67,8 @@ class Classification:
     - ``singular_distance``: distance (rad) to the nearest exactly singular pose found, of any kind;
     - ``case_distances``: each case found within the tolerance, with the distance (rad) to the
       nearest pose where it holds exactly;
-    - ``lost_motion``: the reciprocal wrenches at ``nearest``; ``tol``: the tolerance (rad).
+    - ``lost_motion``: the reciprocal wrenches at ``nearest``; ``tol``: the tolerance (rad);
+    - ``within_limits`` (a property): whether ``q`` is within the arm's joint limits.
 
     The ``*_deg`` properties give the same distances in degrees.
     """
@@ -95,6 +96,11 @@ class Classification:
         object.__setattr__(self, "relations", tuple(self.relations))
         object.__setattr__(self, "lost_motion", tuple(self.lost_motion))
         object.__setattr__(self, "case_distances", ReadOnlyMapping(dict(self.case_distances)))
+
+    @property
+    def within_limits(self) -> bool:
+        """Whether :attr:`q` is within the arm's joint limits (YuMi's for ``arm=None``)."""
+        return resolve(self.arm).within_limits(self.q)
 
     @property
     def conditions(self) -> tuple[str, ...]:
@@ -127,6 +133,7 @@ class Classification:
             "arm": None if self.arm is None else self.arm.name,
             "q": self.q.tolist(),
             "q_deg": np.degrees(self.q).tolist(),
+            "within_limits": self.within_limits,
             "rank": self.rank,
             "singular": self.singular,
             "cases": list(self.cases),
@@ -149,8 +156,13 @@ def tolerance(tol: float | None = None, tol_deg: float | None = None) -> float:
     if tol is not None and tol_deg is not None:
         raise ValueError("give tol (radians) or tol_deg (degrees), not both")
     if tol_deg is not None:
-        return math.radians(non_negative(tol_deg, "tol_deg", "degrees"))
-    return TOL if tol is None else non_negative(tol, "tol", "radians")
+        value = math.radians(non_negative(tol_deg, "tol_deg", "degrees"))
+    else:
+        value = TOL if tol is None else non_negative(tol, "tol", "radians")
+    if value > MAX_TOL:
+        given = f"tol_deg={tol_deg!r}" if tol_deg is not None else f"tol={tol!r}"
+        raise ValueError(f"the tolerance must be at most {MAX_TOL:.6g} rad (180 deg), got {given}")
+    return value
 
 
 @dataclass

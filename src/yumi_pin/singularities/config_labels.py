@@ -29,7 +29,7 @@ from yumi_pin.immutable import read_only
 from yumi_pin.kinematics import State, as_state
 from yumi_pin.kinematics.stacked import is_stack, joint_stack, stacked_screws
 from yumi_pin.singularities.projection import project
-from yumi_pin.tolerances import BOUNDARY_F_TOL, BOUNDARY_STEP_TOL, WRIST_GUARD
+from yumi_pin.tolerances import BOUNDARY_F_TOL, BOUNDARY_STEP_TOL, MINOR_ZERO, WRIST_GUARD
 
 __all__ = [
     "ConfigLabel",
@@ -96,8 +96,13 @@ def config_label(q: ArrayLike | State, *, arm: Arm | None = None) -> ConfigLabel
     return ConfigLabel(
         int(np.sign(q[shoulder - 1])),
         int(np.sign(q[wrist - 1])),
-        int(np.sign(jacobian_minor(state, redundant))),
+        int(_sign(np.array(jacobian_minor(state, redundant)))),
     )
+
+
+def _sign(minors: np.ndarray) -> np.ndarray:
+    """The sign of each minor, 0 within :data:`yumi_pin.tolerances.MINOR_ZERO` of zero."""
+    return np.where(np.abs(minors) < MINOR_ZERO, 0.0, np.sign(minors))
 
 
 def stacked_config_labels(q: ArrayLike, *, arm: Arm | None = None) -> np.ndarray:
@@ -108,7 +113,7 @@ def stacked_config_labels(q: ArrayLike, *, arm: Arm | None = None) -> np.ndarray
     stack = joint_stack(q, arm)
     minors = np.linalg.det(np.delete(stacked_screws(stack, arm=arm), redundant - 1, axis=2))
     return np.stack(
-        [np.sign(stack[:, shoulder - 1]), np.sign(stack[:, wrist - 1]), np.sign(minors)], axis=1
+        [np.sign(stack[:, shoulder - 1]), np.sign(stack[:, wrist - 1]), _sign(minors)], axis=1
     ).astype(int)
 
 
@@ -153,12 +158,14 @@ class KinematicLimitation:
     The surface ``det J_-3 = 0`` also contains the whole wrist boundary q6 = 0 (axes 5 and 7
     coincide there, so two columns of J_-3 are equal). That is the second boundary, not this one,
     so the projection is onto the zeros of ``det J_-3 / sin(q6 / 2)``, which leaves it out.
+    ``within_limits``: whether ``q`` is within the arm's joint limits.
     """
 
     det: float
     sv_ratio: float
     distance: float
     boundary: np.ndarray | None
+    within_limits: bool = True
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "boundary", read_only(self.boundary))
@@ -189,4 +196,10 @@ def kinematic_limitation(
     if boundary is not None and abs(_minor_and_gradient(state.at(boundary), redundant)[0]) > BOUNDARY_F_TOL:
         boundary = None
     distance = float(np.linalg.norm(boundary - state.q)) if boundary is not None else float("nan")
-    return KinematicLimitation(det=det, sv_ratio=float(sv[-1] / sv[0]), distance=distance, boundary=boundary)
+    return KinematicLimitation(
+        det=det,
+        sv_ratio=float(sv[-1] / sv[0]),
+        distance=distance,
+        boundary=boundary,
+        within_limits=state.arm.within_limits(state.q),
+    )

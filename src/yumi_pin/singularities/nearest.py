@@ -68,8 +68,9 @@ def nearest_singular(
     then accepted on its residual (``Projection.stalled``; :data:`yumi_pin.tolerances.STALL_F_TOL`).
     """
     state = as_state(q, arm)
-    if corank not in (1, 2):
-        raise ValueError(f"corank must be 1 or 2, got {corank}")
+    if isinstance(corank, bool) or corank not in (1, 2):
+        raise ValueError(f"corank must be 1 or 2, got {corank!r}")
+    corank = int(corank)
     _, _, vt_u = np.linalg.svd(state.screws.T)
     w0 = vt_u[-corank:]  # left singular vectors of the smallest singular values, one per row
     at = _stepper(state)

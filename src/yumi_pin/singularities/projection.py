@@ -20,10 +20,14 @@ from numpy.typing import ArrayLike
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.immutable import read_only
 from yumi_pin.tolerances import MAX_STEP, PROJECTION_STEP_TOL, SINGULAR_F_TOL, STALL_STEPS
+from yumi_pin.validation import whole
 
 __all__ = ["MAX_STEP", "Projection", "project"]
 
 Equations = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
+
+#: The most steps a projection may be asked for (``max_iter``): each is one Jacobian and one solve.
+MAX_ITER_CAP = 100_000
 
 
 @dataclass(frozen=True, eq=False)
@@ -82,6 +86,7 @@ def project(
     (default YuMi) gives the number of joints ``q`` must have.
     """
     nq = resolve(arm).nq
+    max_iter = whole(max_iter, "max_iter", 1, MAX_ITER_CAP)
     q = resolve(arm).joint_vector(q)
     x = q.copy() if start is None else resolve(arm).joint_vector(start).copy()
     u = np.array(extra, dtype=float)

@@ -55,6 +55,31 @@ class Wrench:
         }
 
 
+def _canonical(basis: np.ndarray) -> np.ndarray:
+    """An orthonormal basis (6 x k) of the span of ``basis`` that depends on the span only, not on
+    the basis the SVD happened to return (it changes with rounding, as with a turn of q1: the same
+    pose). The span's projections of the unit vectors are taken in order of length (rounded to
+    1e-9, ties by index) and made orthonormal; each vector's largest component is positive."""
+    k = basis.shape[1]
+    if k == 0:
+        return basis
+    projector = basis @ basis.T
+    lengths = np.round(np.linalg.norm(projector, axis=0), 9)
+    out: list[np.ndarray] = []
+    for j in sorted(range(len(projector)), key=lambda i: (-lengths[i], i)):
+        v = projector[:, j] - sum((b @ projector[:, j]) * b for b in out)
+        size = np.linalg.norm(v)
+        if size > 1e-6:
+            out.append(v / size)
+        if len(out) == k:
+            break
+    signed = []
+    for v in out:
+        big = max(range(len(v)), key=lambda i: (round(abs(float(v[i])), 9), -i))
+        signed.append(v if v[big] > 0 else -v)
+    return np.column_stack(signed)
+
+
 def lost_motion(
     q: ArrayLike | State, rank: int | None = None, *, arm: Arm | None = None
 ) -> tuple[Wrench, ...]:
@@ -77,8 +102,8 @@ def lost_motion(
     rank = screw_rank(s) if rank is None else rank
     u, _, _ = np.linalg.svd(s)
     out = []
-    for k in range(rank, 6):
-        y = u[:, k]  # y . [w; v/length] = 0: moment y[:3], force y[3:] / length (power = m.w + F.v)
+    for y in _canonical(u[:, rank:]).T:
+        # y . [w; v/length] = 0: moment y[:3], force y[3:] / length (power = m.w + F.v)
         moment, force = y[:3], y[3:] / state.arm.length
         vec = np.concatenate([force, moment])
         vec /= np.linalg.norm(vec)

@@ -8,6 +8,7 @@ import warnings
 from collections.abc import Iterable
 from pathlib import Path
 
+from yumi_pin.files import output_file, output_folder
 from yumi_pin.viz.browser import find_chromium, screenshot
 from yumi_pin.viz.drawing import draw
 from yumi_pin.viz.figures import FIGURES
@@ -66,9 +67,14 @@ def static_html(scene: Scene) -> str:
 
 
 def write_html(scene: Scene, path: str | Path) -> Path:
-    """Write :func:`static_html` of ``scene`` to ``path``; returns the path."""
-    path = Path(path)
-    path.write_text(static_html(scene), encoding="utf-8")
+    """Write :func:`static_html` of ``scene`` to ``path``; returns the path. ``ValueError`` naming
+    the problem for a path that cannot be written (:func:`yumi_pin.files.output_file`)."""
+    path = output_file(path, "HTML")
+    text = static_html(scene)
+    try:
+        path.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise ValueError(f"cannot write {path}: {exc.strerror or exc}") from None
     return path
 
 
@@ -80,7 +86,7 @@ def write_gallery(
     ``out/thumbs/NAME.png`` (1000 x 640 pixels) for the index: with ``thumbnails=None`` (the
     default) when Chromium is on PATH, with ``True`` always (RuntimeError without Chromium), with
     ``False`` never. Returns the paths written, the index last."""
-    out = Path(out)
+    out = output_folder(out, "gallery folder")
     chosen = list(FIGURES) if names is None else list(dict.fromkeys(n.lower() for n in names))
     for n in chosen:
         if n not in FIGURES:

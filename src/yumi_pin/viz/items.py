@@ -187,10 +187,12 @@ def wrench_items(wrenches: Iterable[Wrench], near: ArrayLike) -> tuple[Item, ...
             continue
         foot = w.axis.point + ((near - w.axis.point) @ w.axis.direction) * w.axis.direction
         a, b = foot - 0.25 * w.axis.direction, foot + 0.25 * w.axis.direction
+        if b[2] > a[2]:  # the label at the lower end, whatever the sign of the axis's direction
+            a, b = b, a
         out.append(segment_item(path, a, b, COLORS["wrench"], 0.0035))
         text = f"wrench {k}, pitch {fmt_mm(w.pitch)} mm"
         out.append(
-            label_item(f"{path}_label", b + 0.02 * w.axis.direction, text, COLORS["wrench"], along=(a, b))
+            label_item(f"{path}_label", b + 0.02 * (b - a) / 0.5, text, COLORS["wrench"], along=(a, b))
         )
     return tuple(out)
 
