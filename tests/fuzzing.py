@@ -581,3 +581,39 @@ def quiet_numpy():
     """numpy's floating-point warnings off, as the package sees them (they are not errors)."""
     with np.errstate(all="ignore"):
         yield
+
+
+def rapid_texts() -> list[str]:
+    """RAPID jointtargets and robtargets, good and broken, for the options and functions that take
+    them (``--jointtarget``, ``--robtarget``, ``parse_jointtarget``, ``parse_robtarget``)."""
+    import numpy as np
+
+    import yumi_pin
+
+    q = np.radians([10, 20, 30, 40, 50, 60, 70])
+    jt = yumi_pin.format_jointtarget(q)
+    rt = yumi_pin.format_robtarget(yumi_pin.fk(q), 0.3, (0, 0, 0, 4))
+    return [
+        jt,
+        rt,
+        f"CONST jointtarget p := {jt};",
+        jt.replace("10", "1e308"),
+        jt.replace("10", "1e400"),
+        jt.replace("9E+09", "nan"),
+        jt.replace("20", "-0"),
+        rt.replace("0.4481928327", "0"),
+        rt.replace("0.4481928327", "nan"),
+        rt.replace("[0,0,0,4]", "[0,0,0]"),
+        rt.replace("[0,0,0,4]", "[0.5,0,0,4]"),
+        rt.replace("200.7278043748", "1e308"),
+        "[[0,0,0,0,0,0],[0,9E+09,9E+09,9E+09,9E+09,9E+09]]",
+        "[[-0,-0,-0,-0,-0,-0],[-0,9E+09,9E+09,9E+09,9E+09,9E+09]]",
+        "[]",
+        "[[",
+        "",
+        " " * 10,
+        "robtarget",
+        "[" * 500 + "]" * 500,
+        "1" * 5000,
+        "\x00",
+    ]

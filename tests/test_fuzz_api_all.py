@@ -340,38 +340,7 @@ progress = st.sampled_from([None, None, lambda *a: None, 1, "x", print])
 names = st.sampled_from([None, "jt", "", "a b", "1x", "x" * 300, "p\n", 1, "pHome", "_x", "ä"])
 
 
-def _rapid_text() -> list:
-    q = np.radians([10, 20, 30, 40, 50, 60, 70])
-    jt = yumi_pin.format_jointtarget(q)
-    rt = yumi_pin.format_robtarget(yumi_pin.fk(q), 0.3, (0, 0, 0, 4))
-    return [
-        jt,
-        rt,
-        f"CONST jointtarget p := {jt};",
-        jt.replace("10", "1e308"),
-        jt.replace("10", "1e400"),
-        jt.replace("9E+09", "nan"),
-        jt.replace("20", "-0"),
-        rt.replace("0.4481928327", "0"),
-        rt.replace("0.4481928327", "nan"),
-        rt.replace("[0,0,0,4]", "[0,0,0]"),
-        rt.replace("[0,0,0,4]", "[0.5,0,0,4]"),
-        rt.replace("200.7278043748", "1e308"),
-        "[[0,0,0,0,0,0],[0,9E+09,9E+09,9E+09,9E+09,9E+09]]",
-        "[]",
-        "[[",
-        "",
-        " " * 10,
-        "[" * 500 + "]" * 500,
-        "1" * 5000,
-        None,
-        1,
-        b"[[0,0,0,0,0,0]]",
-        "\x00",
-    ]
-
-
-RAPID = _rapid_text()
+RAPID = [*fz.rapid_texts(), None, 1, b"[[0,0,0,0,0,0]]"]
 
 
 @st.composite

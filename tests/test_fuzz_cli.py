@@ -113,27 +113,7 @@ JOINT_LISTS = ["2,3,4,5", "1,3", "1", "1,1", "7,1", "0,8", "1,2,3,4,5,6,7", "", 
 SIGNS = ["+", "-", "1", "-1", "+1", "0", "2", "x", "", "--"]
 
 
-def _rapid_texts() -> list[str]:
-    q = np.radians([10, 20, 30, 40, 50, 60, 70])
-    jt = yumi_pin.format_jointtarget(q)
-    rt = yumi_pin.format_robtarget(yumi_pin.fk(q), 0.3, (0, 0, 0, 4))
-    return [
-        jt,
-        rt,
-        jt.replace("10", "1e308"),
-        jt.replace("9E+09", "nan"),
-        rt.replace("0.4481928327", "nan"),
-        rt.replace("[0,0,0,4]", "[0,0,0]"),
-        "[[0,0,0,0,0,0],[0,9E+09,9E+09,9E+09,9E+09,9E+09]]",
-        "[[-0,-0,-0,-0,-0,-0],[-0,9E+09,9E+09,9E+09,9E+09,9E+09]]",
-        "[]",
-        "[[",
-        "",
-        "robtarget",
-    ]
-
-
-RAPID = _rapid_texts()
+RAPID = fz.rapid_texts()
 
 #: Values of an option by its metavar (for options without choices).
 BY_METAVAR: dict[str, st.SearchStrategy[str]] = {

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["NAME_MAX", "PATH_MAX", "input_file", "npy_header", "output_file", "output_folder"]
+__all__ = ["NAME_MAX", "PATH_MAX", "input_file", "npy_header", "output_file", "output_folder", "write_text"]
 
 #: The longest name of one file or folder (bytes), and of a whole path, most file systems allow.
 NAME_MAX: int = 255
@@ -203,6 +203,22 @@ def output_file(path: str | os.PathLike[str], what: str = "output", *, parents: 
             raise ValueError(f"{shown}: permission denied")
         return target
     _writable_folder(target.parent, parents, shown)
+    return target
+
+
+def write_text(
+    path: str | os.PathLike[str], text: str, what: str = "output", *, parents: bool = False
+) -> Path:
+    """Write ``text`` (UTF-8) to ``path``, checked first by :func:`output_file` (with ``parents``, its
+    missing folders are created); returns the path. ``ValueError`` naming the problem, for a bad
+    path or for what only writing finds (a full disk, a file that changed since the check)."""
+    target = output_file(path, what, parents=parents)
+    try:
+        if parents:
+            target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise ValueError(f"cannot write {_shown(str(target))}: {exc.strerror or exc}") from None
     return target
 
 

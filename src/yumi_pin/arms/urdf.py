@@ -36,7 +36,7 @@ import pinocchio as pin
 from yumi_pin.arms.arm import Arm
 from yumi_pin.arms.dh import dh_head, dh_tail, exact_cos_sin
 from yumi_pin.arms.registry import resolve
-from yumi_pin.files import output_file
+from yumi_pin.files import output_file, write_text
 
 __all__ = ["urdf_string", "write_urdf"]
 
@@ -285,11 +285,5 @@ def write_urdf(path: str | Path, arm: Arm | str | None = None) -> Path:
     """Write :func:`urdf_string` of ``arm`` to ``path`` (parent folders are created); return the path.
     ``ValueError`` naming the problem for a path that cannot be written
     (:func:`yumi_pin.files.output_file`)."""
-    path = output_file(path, "URDF", parents=True)
-    text = urdf_string(arm)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise ValueError(f"cannot write {path}: {exc.strerror or exc}") from None
-    return path
+    output_file(path, "URDF", parents=True)  # before the text is made
+    return write_text(path, urdf_string(arm), "URDF", parents=True)

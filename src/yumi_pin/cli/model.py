@@ -10,7 +10,7 @@ import sys
 
 from yumi_pin.arms import urdf_string
 from yumi_pin.cli.args import UsageError, add_arm, arm_of, one_line
-from yumi_pin.files import output_file
+from yumi_pin.files import write_text
 
 __all__ = ["add_commands"]
 
@@ -22,14 +22,9 @@ def _write(args: argparse.Namespace, text: str) -> int:
         sys.stdout.write(text)
         return 0
     try:
-        path = output_file(args.output, parents=True)
+        path = write_text(args.output, text, parents=True)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
-    except OSError as exc:  # what changed since the check, or what only writing finds (a full disk)
-        raise UsageError(f"cannot write {args.output}: {exc.strerror or exc}") from None
     print(f"wrote {one_line(str(path))}", file=sys.stderr)
     return 0
 

@@ -14,7 +14,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.files import output_file
+from yumi_pin.files import output_file, write_text
 from yumi_pin.kinematics.collision import MAX_SAMPLES, SAMPLES, DisabledPair, disabled_pairs
 from yumi_pin.kinematics.model import srdf_path
 from yumi_pin.validation import whole
@@ -56,14 +56,8 @@ def write_srdf(path: str | Path, arm: Arm | str | None = None) -> Path:
     """Write :func:`srdf_string` of ``arm`` to ``path`` (parent folders are created); return the path.
     ``ValueError`` naming the problem for a path that cannot be written
     (:func:`yumi_pin.files.output_file`)."""
-    path = output_file(path, "SRDF", parents=True)
-    text = srdf_string(arm)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise ValueError(f"cannot write {path}: {exc.strerror or exc}") from None
-    return path
+    output_file(path, "SRDF", parents=True)  # before the text is made (it may sample poses)
+    return write_text(path, srdf_string(arm), "SRDF", parents=True)
 
 
 def read_disabled_pairs(arm: Arm | None = None) -> tuple[DisabledPair, ...]:

@@ -8,7 +8,7 @@ import warnings
 from collections.abc import Iterable
 from pathlib import Path
 
-from yumi_pin.files import output_file, output_folder
+from yumi_pin.files import output_file, output_folder, write_text
 from yumi_pin.viz.browser import find_chromium, screenshot
 from yumi_pin.viz.drawing import draw
 from yumi_pin.viz.figures import FIGURES
@@ -69,12 +69,8 @@ def static_html(scene: Scene) -> str:
 def write_html(scene: Scene, path: str | Path) -> Path:
     """Write :func:`static_html` of ``scene`` to ``path``; returns the path. ``ValueError`` naming
     the problem for a path that cannot be written (:func:`yumi_pin.files.output_file`)."""
-    path = output_file(path, "HTML")
-    text = static_html(scene)
-    try:
-        path.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise ValueError(f"cannot write {path}: {exc.strerror or exc}") from None
+    output_file(path, "HTML")  # before the page is made
+    path = write_text(path, static_html(scene), "HTML")
     return path
 
 
