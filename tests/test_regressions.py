@@ -318,3 +318,20 @@ def test_the_lost_motion_is_the_same_at_a_turn_of_q1():
 def test_the_api_raises_value_error_naming_the_problem(call, exception, message):
     with pytest.raises(exception, match=message):
         call()
+
+
+@pytest.mark.parametrize("command", [["classify", "--file"], ["check-path"]])
+def test_a_file_with_poses_outside_the_limits_is_said(tmp_path, command):
+    path = tmp_path / "poses.csv"
+    path.write_text("q1,q2,q3,q4,q5,q6,q7\n10,20,30,40,50,60,70\n400,20,30,40,50,60,70\n", encoding="utf-8")
+    code, out, err = run_main([*command, str(path)])
+    assert code in (0, 1) and out
+    warning = "1 of 2 poses are outside" if command[0] == "classify" else "1 of 2 samples are outside"
+    assert err.count("\n") == 1 and warning in err and "line 3: q1 = 400.0000 deg" in err
+    code, out, err = run_main([*command, str(path), "--json"])
+    assert code in (0, 1) and err == ""
+    report = strict_json(out)
+    flags = [r["within_limits"] for r in (report if command[0] == "classify" else report["sample_by_sample"])]
+    assert flags == [True, False]
+    code, _, err = run_main([*command, str(path), "--strict-limits"])
+    one_error_line(code, err, "line 3 is outside the joint limits (--strict-limits)")
