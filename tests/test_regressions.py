@@ -199,8 +199,11 @@ def test_move_arm_angle_with_a_tiny_max_step_returns_or_raises_promptly():
     box = _within(5, lambda: yumi_pin.move_arm_angle(q, 0.1, max_step=1e-300))
     assert isinstance(box["error"], ValueError) and "at least 0.0001" in str(box["error"])
     assert time.perf_counter() - start < 1.0
-    # at the floor it gets there, in 0.01 / 1e-4 = 100 steps
+    # at the floor it gets there, in 0.01 / 1e-4 = 100 steps: within a second (the bound;
+    # about 0.1 s here, so the margin is tenfold on a noisy machine)
+    start = time.perf_counter()
     box = _within(10, lambda: yumi_pin.move_arm_angle(q, 0.01, max_step=MOVE_MAX_STEP_FLOOR))
+    assert time.perf_counter() - start < 1.0
     moved = box["value"]
     assert yumi_pin.arm_angle(moved) - yumi_pin.arm_angle(q) == pytest.approx(0.01, abs=1e-9)
     np.testing.assert_allclose(yumi_pin.fk(moved), yumi_pin.fk(q), atol=1e-9)
