@@ -311,6 +311,13 @@ def test_the_lost_motion_is_the_same_at_a_turn_of_q1():
         (lambda: yumi_pin.matrix_to_rpy(np.full((3, 3), np.nan)), ValueError, "finite"),
         (lambda: yumi_pin.format_robtarget(yumi_pin.fk(np.zeros(7)), 0.1, None), ValueError, "conf must be"),
         (lambda: yumi_pin.classify_batch(np.zeros((2, 7)), progress=1), ValueError, "progress must be"),
+        (lambda: yumi_pin.ik(yumi_pin.fk(np.zeros(7)).astype(complex), 0.0), ValueError, "complex"),
+        (
+            lambda: yumi_pin.format_robtarget(yumi_pin.fk(np.zeros(7)), 10**400, (0, 0, 0, 4)),
+            ValueError,
+            "finite",
+        ),
+        (lambda: yumi_pin.srdf_string(samples=10**20), ValueError, "samples must be a whole number"),
         (
             lambda: yumi_pin.singular_values(np.zeros(7), length=5e-324),
             ValueError,

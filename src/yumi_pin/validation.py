@@ -17,6 +17,7 @@ __all__ = [
     "callback",
     "direction",
     "finite",
+    "is_finite_number",
     "joint_stack",
     "joint_vector",
     "non_negative",
@@ -142,6 +143,12 @@ def _number(value: object) -> float:
         return float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError, OverflowError):
         return math.nan
+
+
+def is_finite_number(value: object) -> bool:
+    """Whether ``value`` is a finite real number (not a bool, a string, a complex number, or an int
+    too large for a float)."""
+    return math.isfinite(_number(value))
 
 
 def finite(value: object, name: str, unit: str) -> float:

@@ -20,7 +20,7 @@ from yumi_pin.inverse.search import grid, wrap
 from yumi_pin.redundancy.arm_angles import convention_of, reference_direction
 from yumi_pin.singularities import ConfigLabel
 from yumi_pin.tolerances import IK_GRID_MARGIN, REPRESENTATION_TOL
-from yumi_pin.validation import finite
+from yumi_pin.validation import finite, real_array
 from yumi_pin.vocabulary import Convention, Reference
 
 __all__ = ["Problem", "as_config", "as_pose", "joint_margin", "prepared", "problem", "representatives"]
@@ -28,10 +28,7 @@ __all__ = ["Problem", "as_config", "as_pose", "joint_margin", "prepared", "probl
 
 def as_pose(pose: ArrayLike) -> np.ndarray:
     """``pose`` as a 4x4 float array of a rigid transform; ``ValueError`` saying what is wrong."""
-    try:
-        t = np.array(pose, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError("a pose must be a 4x4 homogeneous transform (numbers)") from None
+    t = real_array(pose, "a pose", "a 4x4 homogeneous transform of real numbers")
     if t.shape != (4, 4):
         raise ValueError(f"a pose must be a 4x4 homogeneous transform, got shape {t.shape}")
     if not np.all(np.isfinite(t)):

@@ -17,8 +17,7 @@ WRITES its own encoding of its label ``(s2, s6, sdet)`` (:func:`yumi_pin.config_
 written; :func:`quadrant_matches` checks only the three documented quadrants and :func:`cfx_label`
 decodes yumi-pin's cfx. Neither chooses an inverse-kinematics solution; that is the caller's job.
 
-Joint values are radians in seed order (YuMi: ABB axes 1, 2, 7, 3, 4, 5, 6, the arm's
-:attr:`yumi_pin.Joint.vendor_axis`); poses are 4x4 homogeneous matrices in metres."""
+Joint values: radians, seed order (ABB axes 1, 2, 7, 3, 4, 5, 6); poses: 4x4 matrices in metres."""
 
 from __future__ import annotations
 
@@ -35,6 +34,7 @@ from yumi_pin.arms import Arm, resolve
 from yumi_pin.errors import YumiPinError
 from yumi_pin.geometry import matrix_to_quaternion
 from yumi_pin.immutable import read_only
+from yumi_pin.validation import is_finite_number, real_array
 
 __all__ = [
     "DIGITS",
@@ -335,16 +335,16 @@ def format_robtarget(
     """
     digits = _digits(digits)
     try:
-        t = np.asarray(pose, dtype=float)
-    except (TypeError, ValueError):
-        raise RapidError("robtarget: the pose must be a 4x4 matrix of numbers") from None
+        t = real_array(pose, "robtarget: the pose", "a 4x4 matrix of numbers (real)")
+    except ValueError as exc:  # said as RAPID's error
+        raise RapidError(str(exc)) from None
     if t.shape != (4, 4) or not np.all(np.isfinite(t)):
         raise RapidError(f"robtarget: the pose must be a finite 4x4 matrix, got shape {t.shape}")
     r = t[:3, :3]
     if not (np.allclose(r.T @ r, np.eye(3), atol=1e-6) and np.linalg.det(r) > 0):
         raise RapidError("robtarget: the pose's rotation is not a rotation matrix (within 1e-6)")
     if not _real(arm_angle):
-        raise RapidError(f"robtarget: the arm angle must be a finite number (radians), got {arm_angle!r}")
+        raise RapidError(f"robtarget: the arm angle must be a finite number (radians), got {arm_angle!r:.60}")
     conf = tuple(conf) if isinstance(conf, list | tuple | np.ndarray) else (conf,)  # None, 1: refused below
     if len(conf) != 4 or not all(_real(c, integer=True) for c in conf):
         raise RapidError(f"robtarget: conf must be 4 integers (cf1, cf4, cf6, cfx), got {conf!r}")
@@ -391,7 +391,7 @@ def _digits(digits: int) -> int:
 def _real(x: object, integer: bool = False) -> bool:
     """True for a finite real number (an integer with ``integer``); a bool is not a number here."""
     kinds = (int, np.integer) if integer else (int, float, np.integer, np.floating)
-    return isinstance(x, kinds) and not isinstance(x, bool) and (integer or math.isfinite(x))
+    return isinstance(x, kinds) and not isinstance(x, bool) and (integer or is_finite_number(x))
 
 
 def _num(value: float, digits: int) -> str:
