@@ -34,9 +34,15 @@ def long_run() -> str:
     groups = r.get("groups", {})
     cli = sum(g.get("cases", 0) for k, g in groups.items() if k.startswith("cli"))
     api = sum(g.get("cases", 0) for k, g in groups.items() if k.startswith("api"))
+    sys.path.insert(0, str(TESTS))
+    import fuzzing  # tests/fuzzing.py: the suite's budgets
+    import test_fuzz_api_all  # tests/test_fuzz_api_all.py: the functions it calls
+
+    ci = fuzzing.ci_total(test_fuzz_api_all.API_FUNCTIONS, test_fuzz_api_all.INVARIANT)
     rows = [
         "| | |",
         "|---|---|",
+        f"| every `.ci/run` (profile `ci`, derandomized) | {ci:,} generated cases |",
         f"| command | `python benchmarks/fuzz.py --n {r['n_requested']}` "
         f"(profile `{r['profile']}`, not derandomized) |",
         f"| cases | {r['cases']:,} ({cli:,} command lines, {api:,} API calls) |",

@@ -411,13 +411,11 @@ def line_sets(draw):
     if mode == 1:
         axes = draw(st.sampled_from([(), (0, 1), (1, 1), (1.5, 2), ("a", "b"), (1,), None, (8, 9)]))
     if mode == 2 and chosen:
-        bad = yumi_pin.Line(
-            np.array(
-                draw(st.sampled_from([[0, 0, 0], [math.nan, 0, 1], [1e300, 0, 0], [1e-300, 0, 0]])), float
-            ),
-            chosen[0].point,
-        )
-        chosen[0] = bad
+        direction = draw(st.sampled_from([[0, 0, 0], [math.nan, 0, 1], [1e300, 0, 0], [1e-300, 0, 0]]))
+        try:
+            chosen[0] = yumi_pin.Line(np.array(direction, float), chosen[0].point)
+        except ValueError as exc:  # a Line refuses a zero or non-finite direction itself
+            assert "a line's direction" in str(exc)
     if mode == 3:
         chosen = draw(st.sampled_from([[], None, "lines", [1, 2], chosen[:1]]))
     return axes, chosen

@@ -16,6 +16,7 @@ import numpy as np
 from yumi_pin.geometry.rotations import cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.tolerances import TRANSVERSAL_RTOL
+from yumi_pin.validation import real_array
 
 __all__ = [
     "Line",
@@ -36,13 +37,20 @@ __all__ = [
 class Line:
     """A directed line: unit ``direction`` and a ``point`` on it (metres, in the stated frame).
 
-    Both are stored as read-only float arrays of shape (3,).
+    Both are stored as read-only float arrays of shape (3,); ``ValueError`` unless each is 3 finite
+    real numbers and the direction is not zero.
     """
 
     direction: np.ndarray
     point: np.ndarray
 
     def __post_init__(self) -> None:
+        for name in ("direction", "point"):
+            v = real_array(getattr(self, name), f"a line's {name}", "3 real numbers")
+            if v.shape != (3,) or not np.all(np.isfinite(v)):
+                raise ValueError(f"a line's {name} must be 3 finite numbers, got {v.tolist()!r:.80}")
+        if not np.any(self.direction):
+            raise ValueError("a line's direction must not be the zero vector")
         object.__setattr__(self, "direction", read_only(self.direction))
         object.__setattr__(self, "point", read_only(self.point))
 
