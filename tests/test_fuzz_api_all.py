@@ -108,7 +108,8 @@ def _dtype_variant(q: np.ndarray, kind: str):
             return q.astype(object)
         if kind == "object-none":
             out = q.astype(object)
-            out.flat[0] = None
+            if out.size:
+                out.flat[0] = None
             return out
         if kind == "str":
             return q.astype(str)
