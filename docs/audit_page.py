@@ -171,7 +171,8 @@ def combinations() -> Claim:
         ranks[name] = d["rank"]
         c.figures.append(f"{name} at {deg(q)} deg: rank {d['rank']}, cases {', '.join(d['cases'])}.")
     q17, converged = _c_plus_17()
-    argv = ["classify", "--rad", "--tol-deg", "0", *[repr(float(v)) for v in np.radians(q17)]]
+    # to 10 decimals (rad): the last digits of the solve are rounding, other on another machine
+    argv = ["classify", "--rad", "--tol-deg", "1e-6", *[fixed(v, 10) for v in np.radians(q17)]]
     _, d = c.run(*argv, note="C with L1 = L7")
     c.figures.append(
         f"C with L1 = L7: the nearest pose to the seed's C example where both hold is {deg(q17)} deg "
@@ -250,8 +251,15 @@ def s2_to_s5() -> Claim:
     return c
 
 
+#: The atlases the audit quotes, by the name they are kept under in docs/data (:func:`pages.stored`).
+ATLASES = {
+    f"atlas-{arm}": (lambda arm=arm: run("atlas", "--arm", arm, *ATLAS)[1]) for arm in ("yumi", "iiwa")
+}
+
+
 def _atlas(arm: str):
-    return run("atlas", "--arm", arm, *ATLAS)[1]
+    """``yumi-pin atlas --arm ARM`` (300 starts, seed 0), as kept in docs/data."""
+    return pages.stored(f"atlas-{arm}", ATLASES[f"atlas-{arm}"])
 
 
 def q2_q6() -> Claim:

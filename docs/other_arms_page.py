@@ -33,6 +33,17 @@ CHAINS = {
 }
 
 
+def _options(name: str) -> list[str]:
+    """``--urdf``, ``--base``, ``--tip`` of the chain of ``name`` in :data:`CHAINS`."""
+    base, tip = CHAINS[name]
+    path = example_robot_data.load(name).urdf
+    return ["--urdf", path, *(["--base", base] if base else []), *(["--tip", tip] if tip else [])]
+
+
+#: The atlases the page quotes, by the name they are kept under in docs/data (:func:`pages.stored`).
+ATLASES = {f"atlas-{name}": (lambda name=name: run("atlas", *_options(name), *ATLAS)) for name in CHAINS}
+
+
 def run(*argv: str) -> dict:
     out = StringIO()
     with redirect_stdout(out):
@@ -55,10 +66,9 @@ def table() -> str:
     ]
     notes = []
     for name, (base, tip) in CHAINS.items():
-        path = example_robot_data.load(name).urdf
-        opts = ["--urdf", path, *(["--base", base] if base else []), *(["--tip", tip] if tip else [])]
-        arm = Arm.from_urdf(path, base=base, tip=tip)
-        a = run("atlas", *opts, *ATLAS)
+        opts = _options(name)
+        arm = Arm.from_urdf(opts[1], base=base, tip=tip)
+        a = pages.stored(f"atlas-{name}", ATLASES[f"atlas-{name}"])
         r = run("lowest-rank", *opts)
         below = {s["k"]: s["best"] for s in r["searches"]}.get(6 - r["rank"] + 1)
         offsets = sum(1 for row in arm.dh if abs(row.a) > 0)

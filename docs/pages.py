@@ -8,6 +8,7 @@ code computes now (a test runs that, so the docs cannot drift from the code).
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import sys
 from collections.abc import Callable
@@ -15,7 +16,12 @@ from contextlib import redirect_stdout
 from io import StringIO
 from pathlib import Path
 
-__all__ = ["command_block", "main", "render", "stale"]
+__all__ = ["DATA", "command_block", "main", "render", "stale", "stored"]
+
+#: Where the results of the long Monte-Carlo runs the pages quote are kept (:func:`stored`).
+DATA = Path(__file__).resolve().parent / "data"
+#: Set by :func:`main` when it writes the pages: :func:`stored` then runs again what it keeps.
+_REFRESH = {"on": False}
 
 
 def command_block(*argv: str) -> str:
@@ -26,6 +32,23 @@ def command_block(*argv: str) -> str:
     with redirect_stdout(out):
         cli(list(argv))
     return "```text\n$ yumi-pin " + " ".join(argv) + "\n" + out.getvalue().rstrip() + "\n```"
+
+
+def stored(name: str, compute: Callable[[], object]) -> object:
+    """The result of a long Monte-Carlo run (an atlas: hundreds of local solves), kept in
+    ``docs/data/NAME.json`` and read from there; computed and written again when the pages are
+    written (``python docs/PAGE.py``) or the file is missing.
+
+    Such a run is not reproduced to the digit on another machine: each landing is a local solve, and
+    where it wanders (where sheets of the singular set cross) another BLAS kernel ends a few of them
+    elsewhere. So the pages quote the kept result, exactly, and a test checks that the code still
+    reproduces it within that scatter (tests/test_docs.py)."""
+    path = DATA / f"{name}.json"
+    if _REFRESH["on"] or not path.is_file():
+        result = compute()
+        path.write_text(json.dumps(result, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+        return result
+    return json.loads(path.read_text(encoding="utf-8"))
 
 
 def render(path: Path, blocks: dict[str, Callable[[], str]]) -> str:
@@ -51,6 +74,7 @@ def main(
     parser = argparse.ArgumentParser(description=description)
     parser.add_argument("--check", action="store_true", help="only report files that are out of date")
     args = parser.parse_args(argv)
+    _REFRESH["on"] = not args.check
     expected = outputs()
     if args.check:
         old = stale(expected)

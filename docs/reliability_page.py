@@ -19,12 +19,14 @@ import pages  # docs/pages.py, beside this script
 from yumi_pin import tolerances, validation
 from yumi_pin.cli.viz import MAX_TIMEOUT
 from yumi_pin.files import NAME_MAX, PATH_MAX
+from yumi_pin.inverse.avoidance import MAX_CLEARANCE
 from yumi_pin.kinematics.state import LENGTH_FLOOR
 from yumi_pin.singularities.projection import MAX_ITER_CAP
 
 HERE = Path(__file__).resolve().parent
 PAGE = HERE / "reliability.md"
 RESULTS = HERE.parent / "benchmarks" / "results" / "fuzz.json"
+KERNELS = HERE.parent / "benchmarks" / "results" / "kernels.json"
 TESTS = HERE.parent / "tests"
 
 
@@ -65,6 +67,8 @@ def bounds() -> str:
         f"({math.degrees(validation.MAX_JOINT):.3g} deg) in size | `validation.MAX_JOINT` |",
         f"| a classification tolerance | at most {t.MAX_TOL:.6g} rad "
         f"({math.degrees(t.MAX_TOL):g} deg) | `tolerances.MAX_TOL` |",
+        f"| `escape`'s clearance | at most {MAX_CLEARANCE:.6g} rad ({math.degrees(MAX_CLEARANCE):g} deg) "
+        "| `inverse.avoidance.MAX_CLEARANCE` |",
         f"| a characteristic length | at least {LENGTH_FLOOR:g} m | `kinematics.state.LENGTH_FLOOR` |",
         f"| `move_arm_angle`'s `max_step`, `tol`, steps | at least {t.MOVE_MAX_STEP_FLOOR:g} rad, "
         f"at least {t.MOVE_TOL_FLOOR:g}, at most {t.MOVE_MAX_STEPS:,} | `tolerances.MOVE_*` |",
@@ -77,7 +81,26 @@ def bounds() -> str:
     return "\n".join(rows)
 
 
-BLOCKS = {"fuzz-long-run": long_run, "bounds": bounds}
+def kernels() -> str:
+    """The nearest singular poses of the same starts under two BLAS kernels, from their results file."""
+    r = json.loads(KERNELS.read_text(encoding="utf-8"))
+    rows = [
+        "| arm | starts | converged (default, Prescott) | on one kernel only | both, apart > 1e-9 rad "
+        "| both, apart > 1e-6 rad | both, distances apart > 1e-8 rad |",
+        "|---|---:|---|---:|---:|---:|---:|",
+    ]
+    for name, a in r["arms"].items():
+        c = a["converged"]
+        rows.append(
+            f"| {name} | {a['starts']} | {c['default']}, {c['Prescott']} "
+            f"| {a['converged_on_one_kernel_only']} "
+            f"| {a['both_converged_apart_over_1e-9_rad']} | {a['both_converged_apart_over_1e-6_rad']} "
+            f"| {a['both_converged_distances_apart_over_1e-8_rad']} |"
+        )
+    return "\n".join(rows)
+
+
+BLOCKS = {"fuzz-long-run": long_run, "bounds": bounds, "kernels": kernels}
 
 
 def outputs() -> dict[Path, str]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 import re
 from pathlib import Path
 from xml.etree import ElementTree
@@ -122,6 +123,42 @@ def test_seed_audit_and_readme_comparison_match_the_code():
 def test_other_arms_page_matches_the_code():
     pytest.importorskip("example_robot_data")  # the robots extra; .ci/run installs it
     assert _page_module("other_arms_page").stale() == []
+
+
+#: How far a count of an atlas (300 starts) may move when it is run again on another machine. Each
+#: landing is a local solve, and a solve that wanders where sheets of the singular set cross ends
+#: otherwise under another BLAS kernel: run here under the default kernel and under Prescott, the
+#: counts moved by at most 4 of 300 (the iiwa's rank-4 landings, talos's). 3% of the starts is
+#: twice that, and still far below the differences the pages draw conclusions from (90% of YuMi's
+#: landings in none of the seed's cases; 0% of the iiwa's).
+ATLAS_SCATTER = 0.03
+
+
+@pytest.mark.parametrize("page", ["audit_page", "other_arms_page"])
+def test_the_kept_atlases_are_what_the_code_finds(page):
+    # the pages quote the atlases kept in docs/data (pages.stored); run again, each count is the same
+    # within the scatter of the local solves, and the cases and families that are seen are the same
+    if page == "other_arms_page":
+        pytest.importorskip("example_robot_data")
+    module = _page_module(page)
+    for name, compute in module.ATLASES.items():
+        kept = json.loads((REPO / "docs" / "data" / f"{name}.json").read_text(encoding="utf-8"))
+        fresh = json.loads(json.dumps(compute()))  # string keys, as kept
+        assert (fresh["arm"], fresh["samples"], fresh["seed"]) == (kept["arm"], kept["samples"], kept["seed"])
+        most = ATLAS_SCATTER * kept["samples"]
+        counts = {
+            "landed": (kept["landed"], fresh["landed"]),
+            "singular": (kept["singular"], fresh["singular"]),
+            "unlisted": (kept["unlisted"], fresh["unlisted"]),
+        }
+        for rank in {*kept["ranks"], *fresh["ranks"]}:
+            counts[f"rank {rank}"] = (kept["ranks"].get(rank, 0), fresh["ranks"].get(rank, 0))
+        for case in {*kept["cases"], *fresh["cases"]}:
+            counts[case] = (kept["cases"][case]["count"], fresh["cases"][case]["count"])
+        moved = {k: v for k, v in counts.items() if abs(v[0] - v[1]) > most}
+        assert not moved, f"{name}: kept, fresh counts {moved}"
+        top = [(f["circuits"], f["rank"]) for f in kept["unlisted_families"][:1]]
+        assert top == [(f["circuits"], f["rank"]) for f in fresh["unlisted_families"][:1]], name
 
 
 def test_reliability_page_matches_the_code_and_the_last_long_run():

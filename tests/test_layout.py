@@ -15,7 +15,7 @@ MODULES = sorted(p for p in SRC.rglob("*.py") if "__pycache__" not in p.parts)
 
 #: The layers, lowest first: a module may import from its own layer and the ones before it.
 LAYERS = [
-    {"tolerances", "vocabulary", "errors", "validation", "immutable", "files"},
+    {"tolerances", "resolution", "vocabulary", "errors", "validation", "immutable", "files"},
     {"arms", "geometry"},
     {"kinematics"},
     {"redundancy"},

@@ -24,6 +24,7 @@ __all__ = [
     "IK_FAMILY_TOL",
     "IK_GRID_MARGIN",
     "IK_ROOT_TOL",
+    "ILL_CONDITIONED",
     "LOCKED_RATE",
     "MAX_STEP",
     "MAX_TOL",
@@ -36,9 +37,11 @@ __all__ = [
     "MOVE_TOL_FLOOR",
     "NEAR_CIRCUIT_GAIN",
     "NULL_SPACE_RTOL",
+    "PROJECTION_RCOND",
     "PROJECTION_STEP_TOL",
     "PURE_MOMENT_TOL",
     "RANK_RTOL",
+    "RATIO_FLOOR",
     "RELATION_RTOL",
     "REPRESENTATION_TOL",
     "RIGHT_ANGLE_RTOL",
@@ -75,8 +78,18 @@ MAX_TOL: float = math.pi
 MINOR_ZERO: float = 1e-12
 
 #: A joint-space distance (rad) below this is zero: an exactly singular pose is singular at any
-#: tolerance, ``tol=0`` included (its distance to itself comes out ~1e-16, not 0).
+#: tolerance, ``tol=0`` included (its distance to itself comes out ~1e-16, not 0). Distances and
+#: the joint values of a landing (:class:`yumi_pin.singularities.projection.Projection`) below it
+#: are reported as 0.0 (:func:`yumi_pin.resolution.resolved`): their digits are rounding, and they
+#: differ from one machine to another.
 DISTANCE_FLOOR: float = 1e-12
+
+#: A ratio of singular values (smallest over largest) below this is reported as 0.0
+#: (:func:`yumi_pin.resolution.resolved`). The SVD is backward stable: it finds the smallest
+#: singular value to within a few ``eps`` (2.2e-16) of the largest, so an exactly singular pose
+#: gives 1e-17..1e-16, other digits on another BLAS kernel; a ratio of 1e-12 still has three or four
+#: digits right, and the seed's printed examples, 0.01 deg from singular, are 1e-7 or more.
+RATIO_FLOOR: float = 1e-12
 
 #: Rank of a screw system: singular values of balanced screws (unit columns, moments scaled by the
 #: largest) below this times the largest count as zero. Exactly singular poses reach ~1e-15; the
@@ -139,6 +152,21 @@ STALL_F_TOL: float = 1e-9
 
 #: See :data:`STALL_F_TOL`.
 STALL_STEPS: int = 10
+
+#: Nearest-pose solves: each step solves the linearised equations by an SVD of their Jacobian, and
+#: singular values below this times the largest are dropped. Near a solution the equations can be
+#: redundant (coincident axes make rows of ``S_C lambda = 0`` dependent), and the small singular
+#: values are then of the size of the residual: a step along them would be noise. (The solve through
+#: the normal equations A A^T that came before dropped them implicitly, below sqrt(r eps) ~ 5e-8.)
+PROJECTION_RCOND: float = 1e-7
+
+#: Nearest-pose solves: a step whose linearised equations have singular values below this times
+#: the largest is not determined by the data beyond ~1e-10 (rounding, 1e-16, times the condition
+#: number). That happens where sheets of the set cross (the iiwa's q4 = 0 and q6 = 0): the next step
+#: is thrown far by the last bits, and two machines (two BLAS kernels) went on to different poses.
+#: A solve there that is already on the set (residual below :data:`STALL_F_TOL`) stops and is
+#: accepted, as a stalled one is.
+ILL_CONDITIONED: float = 1e-6
 
 #: A circuit solve that lands where a smaller set inside the circuit is dependent (YuMi's
 #: {2, 5, 7} where L5 = L7: a combination coefficient vanishes, below :data:`VANISHED_COEFFICIENT`

@@ -39,17 +39,27 @@ def test_reproducible_for_a_fixed_seed(yumi_atlas):
 def test_every_landing_is_an_exactly_singular_pose_near_its_start(yumi_atlas):
     kept = yumi_atlas.kept
     assert kept.sum() >= 55 and np.all(kept == (yumi_atlas.solves > 0))
+    compared = 0
     for k in np.flatnonzero(kept):
         q0, x, how = yumi_atlas.starts[k], yumi_atlas.landings[k], yumi_atlas.solves[k]
         assert screw_rank(as_state(x).screws) <= (5 if how == 1 else 4)
         assert np.all(x >= -math.pi) and np.all(x < math.pi)
-        if how == 1 and k % 4 == 0:  # classify's own solve, pose by pose, lands on the same pose (mod 2 pi)
+        if k % 4 == 0 or how == 2:
+            # classify's own solve, pose by pose: the same iteration, rounded in another order. Where
+            # it converges with margin (in at most half of its 200 steps) the batch's lands on the same
+            # pose (mod 2 pi): the last steps of both are below PROJECTION_STEP_TOL (1e-7 rad) and
+            # shrink by 0.9 a step or more (a step that does not is halved), so each landing is within
+            # 9e-7 rad of the fixed point. A solve that wanders for most of its steps, where sheets of
+            # the set cross, can end either way on either side, as on two machines.
             solo = nearest_singular(q0)
-            assert solo.converged
-            step = np.remainder(solo.q - x + math.pi, 2 * math.pi) - math.pi
-            assert np.abs(step).max() < 1e-9
-        if how == 2:  # the rank-5 solve failed there
-            assert not nearest_singular(q0).converged
+            decided = solo.converged and solo.iterations <= 100
+            if how == 1 and decided:
+                step = np.remainder(solo.q - x + math.pi, 2 * math.pi) - math.pi
+                assert np.abs(step).max() < 2e-6
+                compared += 1
+            if how == 2:  # the rank-5 solve failed there
+                assert not decided
+    assert compared >= 10  # of the 15 or so landings looked at
     assert np.all(np.isnan(yumi_atlas.landings[~kept]))
     assert yumi_atlas.singular == kept.sum()
 

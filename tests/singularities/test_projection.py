@@ -66,11 +66,14 @@ def test_stiff_auxiliary_unknowns_let_the_pose_do_the_work():
 
 def test_a_solve_that_creeps_on_the_set_is_accepted_on_its_residual():
     # |x|^4 = 0 has a quadruple root: Newton shrinks x by only a quarter a step, so its steps stay
-    # above the step tolerance long after its residual is below 1e-9
+    # above the step tolerance long after its residual is below 1e-9. The start is on an axis, so the
+    # solve stays on it exactly (from (0.01, ..., 0.01) the motion across the diagonal is unstable,
+    # and the rounding of one machine decided whether the residual was below 1e-9 after 30 steps)
     def double_root(x, _):
         return np.array([(x @ x) ** 2]), 4 * (x @ x) * x[None, :]
 
-    q = np.full(7, 0.01)
+    q = np.zeros(7)
+    q[0] = 0.01
     strict = project(q, double_root, max_iter=30)
     assert not strict.converged
     accepted = project(q, double_root, max_iter=30, stall_f_tol=1e-9)

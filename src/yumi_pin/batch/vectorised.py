@@ -2,9 +2,9 @@
 
 The steps are classify's (see :mod:`yumi_pin.singularities.classification`): the same projections
 (:func:`yumi_pin.singularities.projection.project`, Newton steps with the same caps, damping and
-stopping rules, each linear solve a pseudo-inverse with ``lstsq``'s cutoff), the same equations,
-starting values, retries and choice. Each kind of solve runs for every pose that needs it at once,
-as arrays over the poses (rows), with a mask of the rows still iterating.
+stopping rules, each step ``lstsq`` of the linearised equations, by SVD with the same cutoff), the
+same equations, starting values, retries and choice. Each kind of solve runs for every pose that
+needs it at once, as arrays over the poses (rows), with a mask of the rows still iterating.
 
 Two shortcuts leave the results unchanged: a solve is skipped where its answer provably lies beyond
 the tolerance (:func:`_reach`), which classify would discard, and a pair of cases whose circuits
@@ -28,11 +28,11 @@ from yumi_pin.batch.verdicts import Verdict, reference_verdicts
 from yumi_pin.geometry import cross3
 from yumi_pin.kinematics.stacked import joint_stack, stacked_screws
 from yumi_pin.singularities import nearest_singular
+from yumi_pin.singularities.projection import joint_distance
 from yumi_pin.validation import non_negative
 
 __all__ = ["nearest_singular_rows", "verdicts"]
 
-_EPS = float(np.finfo(float).eps)
 #: A solve is skipped when its answer is provably this much (rad) beyond the tolerance.
 _REACH_MARGIN = 1e-6
 #: Stacks of this many linear solves or more are split over two threads (numpy releases the GIL).
@@ -54,20 +54,21 @@ def _brackets(s: np.ndarray) -> np.ndarray:
     return out * later[None, :, :, None]
 
 
-def _pinv_solve(m: np.ndarray, rhs: np.ndarray) -> np.ndarray:  # see _lstsq
-    u, s, vt = np.linalg.svd(m)
-    keep = s > _EPS * m.shape[-1] * s[:, :1]
+def _pinv_solve(a: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # see _lstsq
+    u, s, vt = np.linalg.svd(a, full_matrices=False)
+    keep = s > tl.PROJECTION_RCOND * s[:, :1]
     inv = np.where(keep, 1.0 / np.where(keep, s, 1.0), 0.0)
-    return np.einsum("bji,bj->bi", vt, inv * np.einsum("bji,bj->bi", u, rhs))
+    return np.einsum("bji,bj->bi", vt, inv * np.einsum("bji,bj->bi", u, rhs)), s
 
 
-def _lstsq(m: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """``np.linalg.lstsq(m, rhs, rcond=None)`` for a stack of square m (B, r, r), rhs (B, r): by SVD
-    with lstsq's cutoff, on two threads for large stacks (numpy's SVD releases the GIL)."""
-    if len(m) < _THREADED:
-        return _pinv_solve(m, rhs)
-    parts = _pool().map(_pinv_solve, np.array_split(m, 2), np.array_split(rhs, 2))
-    return np.concatenate(list(parts))
+def _lstsq(a: np.ndarray, rhs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``np.linalg.lstsq(a, rhs, rcond=PROJECTION_RCOND)`` for a stack of a (B, r, c), rhs (B, r): the
+    solutions (B, c) and the singular values (B, min(r, c)), by SVD, on two threads for large stacks
+    (numpy's SVD releases the GIL)."""
+    if len(a) < _THREADED:
+        return _pinv_solve(a, rhs)
+    parts = list(_pool().map(_pinv_solve, np.array_split(a, 2), np.array_split(rhs, 2)))
+    return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
 
 
 @functools.cache
@@ -86,6 +87,7 @@ def _project(equations, q, extra, rows, *, f_tol, stall=None, max_iter=200, weig
     u = np.array(extra, dtype=float)
     previous, still = np.full(len(q), math.inf), np.zeros(len(q), dtype=int)
     active, converged = np.ones(len(q), dtype=bool), np.zeros(len(q), dtype=bool)
+    on_set = -1.0 if stall is None else stall  # a residual below it is on the set (none without stall)
     for _ in range(max_iter):
         idx = np.flatnonzero(active)
         if idx.size == 0:
@@ -93,22 +95,25 @@ def _project(equations, q, extra, rows, *, f_tol, stall=None, max_iter=200, weig
         f, a = equations(x[idx], u[idx], rows[idx])
         if weight != 1.0:
             a[:, :, nq:] /= weight
+        residual = np.linalg.norm(f, axis=1)
         target = np.concatenate([q[idx] - x[idx], np.zeros((idx.size, u.shape[1]))], axis=1)
-        lam = _lstsq(a @ a.transpose(0, 2, 1), np.einsum("bij,bj->bi", a, target) + f)
-        step = target - np.einsum("bji,bj->bi", a, lam)
+        z, sv = _lstsq(a, np.einsum("bij,bj->bi", a, target) + f)
+        noise = (residual < on_set) & (sv[:, -1] < tl.ILL_CONDITIONED * sv[:, 0])
+        converged[idx[noise]], active[idx[noise]] = True, False  # on the set; the next step is noise
+        step = target - z
         step[:, nq:] /= weight
         size = np.linalg.norm(step[:, :nq], axis=1)
         cap = size > tl.MAX_STEP
         step[cap, :nq] *= (tl.MAX_STEP / size[cap])[:, None]
         step[~cap & (size > 0.9 * previous[idx])] *= 0.5
         previous[idx] = size
-        x[idx], u[idx] = x[idx] + step[:, :nq], u[idx] + step[:, nq:]
-        residual = np.linalg.norm(f, axis=1)
+        go = ~noise
+        x[idx[go]], u[idx[go]] = x[idx[go]] + step[go, :nq], u[idx[go]] + step[go, nq:]
         small = size < tl.PROJECTION_STEP_TOL
         still[idx] = np.where(small, still[idx] + 1, 0)
         hit = residual < f_tol
-        stalled = ~hit & (still[idx] >= tl.STALL_STEPS) & (residual < (-1.0 if stall is None else stall))
-        done = idx[small & (hit | stalled)]
+        stalled = ~hit & (still[idx] >= tl.STALL_STEPS) & (residual < on_set)
+        done = idx[go & small & (hit | stalled)]
         converged[done], active[done] = True, False
     idx = np.flatnonzero(active)
     if stall is not None and idx.size:  # ran out of steps: on the set if the residual says so
@@ -311,7 +316,7 @@ def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None) -> list[Verdict]
     for p in far:  # classify's own solve (see the module docstring)
         sol = nearest_singular(q[p], 1, arm=arm)
         xg[p], cg[p] = sol.q, sol.converged
-    dg = np.linalg.norm(xg - q, axis=1)
+    dg = joint_distance(xg, q)
     live = ~cg | (dg <= within)
     found: list[list] = [[] for _ in q]  # per pose: (rank, specificity, distance, pose, circuits)
     cases: list[dict[str, float]] = [{} for _ in q]
@@ -319,7 +324,7 @@ def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None) -> list[Verdict]
     bounds: dict = {}
 
     def consider(poses: np.ndarray, x: np.ndarray, ok: np.ndarray, sets: list) -> list[tuple[int, float]]:
-        d = np.linalg.norm(x - q[poses], axis=1)
+        d = joint_distance(x, q[poses])
         keep = np.flatnonzero(ok & (d <= within))
         accepted = []
         if keep.size:

@@ -134,6 +134,12 @@ def fixed(value: float, digits: int = 4) -> str:
     return f"{round(value, digits) + 0.0:.{digits}f}"
 
 
+def scientific(value: float, digits: int = 1) -> str:
+    """``value`` in scientific notation with ``digits`` decimals; an exact 0 (a figure below its
+    floor, :mod:`yumi_pin.resolution`) as ``0``, not ``0.0e+00``."""
+    return "0" if value == 0 else f"{value:.{digits}e}"
+
+
 _NUMBER = r"(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?"
 # a negative number, or a comma-separated vector starting with one (--reference -0.8,0.1,0.5)
 _NEGATIVE_NUMBER = re.compile(rf"^-{_NUMBER}(,\s*[-+]?{_NUMBER})*$|^-(inf|nan)$", re.IGNORECASE)

@@ -6,7 +6,7 @@ import argparse
 
 import numpy as np
 
-from yumi_pin.cli.args import UsageError, add_arm, add_tol, arm_of, fixed, parse_pose
+from yumi_pin.cli.args import UsageError, add_arm, add_tol, arm_of, fixed, parse_pose, scientific
 from yumi_pin.cli.batch import add_batch_options, classify_file
 from yumi_pin.cli.batch_output import FORMATS
 from yumi_pin.cli.joint_order import JointOrder, add_joint_values
@@ -14,6 +14,7 @@ from yumi_pin.cli.json_output import dumps
 from yumi_pin.cli.limits import check_limits
 from yumi_pin.seed import tables
 from yumi_pin.singularities import Classification, classify
+from yumi_pin.tolerances import RATIO_FLOOR
 
 __all__ = ["add_classify", "add_commands"]
 
@@ -28,7 +29,8 @@ def _cmd_tables(args: argparse.Namespace) -> int:
     print(f"rank, cases: at the exactly singular pose classified, within {args.tol_deg:g} deg (joint-space")
     print("norm) of the printed one: where the seed's case holds if it does, else the nearest singular pose;")
     print("dist: joint-space distance to it (deg; for a regular pose, to the nearest singular pose found);")
-    print("sv ratio: smallest / largest singular value of J at the printed pose (~0: close to singular).")
+    print("sv ratio: smallest / largest singular value of J at the printed pose (~0: close to singular;")
+    print(f"0: below {RATIO_FLOOR:g}, where its digits would be rounding).")
     print()
     head = f"{'case':<5} {'rank':>4} {'rank':>4} {'cases found':<24} {'dist':>7} {'sv ratio':>9}  {'ok':<3}"
     print(f"{head} seed's condition")
@@ -37,7 +39,8 @@ def _cmd_tables(args: argparse.Namespace) -> int:
         dist = "-" if row.distance_deg is None else fixed(row.distance_deg, 3)
         found = ", ".join(row.cases) or ("none" if row.rank == 6 else "singular, unlisted")
         ok = "yes" if row.agrees else "NO"
-        cells = f"{row.case:<5} {row.seed_rank:>4} {row.rank:>4} {found:<24} {dist:>7} {row.sv_ratio:>9.1e}"
+        ratio = scientific(row.sv_ratio)
+        cells = f"{row.case:<5} {row.seed_rank:>4} {row.rank:>4} {found:<24} {dist:>7} {ratio:>9}"
         print(f"{cells}  {ok:<3} {row.condition}")
     print()
     if failed:

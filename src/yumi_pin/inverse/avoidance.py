@@ -36,10 +36,14 @@ from yumi_pin.singularities import classify, nearest_singular
 from yumi_pin.tolerances import IK_EXACT_TOL
 from yumi_pin.validation import positive
 
-__all__ = ["ESCAPE_CLEARANCE", "Escape", "escape"]
+__all__ = ["ESCAPE_CLEARANCE", "MAX_CLEARANCE", "Escape", "escape"]
 
 #: The default clearance (rad, joint space) from the nearest singular pose.
 ESCAPE_CLEARANCE = math.radians(5.0)
+#: The largest clearance taken (rad; 180 deg), as the classification's tolerance: the nearest
+#: singular pose is a local solve's, so a wider one means nothing, and asking for one sent the search
+#: for another solution through the whole arm-angle range (1e15 rad took over 10 s).
+MAX_CLEARANCE = math.pi
 #: Steps (rad) along each self-motion, and how far each goes (a counter-rotation a half turn; the
 #: arm angle a half turn either way).
 ESCAPE_STEP = math.radians(2.0)
@@ -132,8 +136,9 @@ def escape(
     *,
     arm: Arm | None = None,
 ) -> Escape:
-    """Joint values with the tool0 pose of ``q`` (to 1e-10) at least ``clearance`` (rad) from the
-    nearest singular pose, with the least joint motion along a self-motion; see the module docstring.
+    """Joint values with the tool0 pose of ``q`` (to 1e-10) at least ``clearance`` (rad, at most
+    :data:`MAX_CLEARANCE`) from the nearest singular pose, with the least joint motion along a
+    self-motion; see the module docstring.
 
     ``convention``/``reference``: the arm angle followed. ``other_solutions``: when no self-motion
     through ``q`` escapes, look for another solution of the pose (a jump, said so in ``motion``).
@@ -142,6 +147,8 @@ def escape(
     state = as_state(q, arm)
     arm, start = state.arm, state.q
     clearance = positive(clearance, "clearance", "radians")
+    if clearance > MAX_CLEARANCE:
+        raise ValueError(f"clearance must be at most {MAX_CLEARANCE:.6g} rad (180 deg), got {clearance!r}")
     pose = state.fk
     cases = classify(state).cases
     categories = sorted(

@@ -12,6 +12,8 @@ from numpy.typing import ArrayLike
 from yumi_pin.arms import Arm
 from yumi_pin.kinematics.stacked import is_stack, stacked_jacobian
 from yumi_pin.kinematics.state import State, as_state
+from yumi_pin.resolution import resolved
+from yumi_pin.tolerances import RATIO_FLOOR
 
 __all__ = ["dimensionless_jacobian", "jacobian", "singular_value_ratio", "singular_values"]
 
@@ -87,6 +89,10 @@ def singular_values(
 def singular_value_ratio(
     q: ArrayLike | State, length: float | None = None, *, arm: Arm | None = None
 ) -> float:
-    """Smallest over largest singular value of :func:`singular_values`: 0 at a singularity."""
+    """Smallest over largest singular value of :func:`singular_values`: 0 at a singularity.
+
+    A ratio below :data:`yumi_pin.tolerances.RATIO_FLOOR` (1e-12) is rounding and is returned as
+    0.0 (:func:`yumi_pin.resolution.resolved`), so an exactly singular pose gives 0.0 on every machine.
+    """
     s = singular_values(q, length, arm=arm)
-    return float(s[-1] / s[0])
+    return resolved(s[-1] / s[0], RATIO_FLOOR)

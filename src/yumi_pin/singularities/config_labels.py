@@ -28,8 +28,9 @@ from yumi_pin.arms import Arm, resolve
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics import State, as_state
 from yumi_pin.kinematics.stacked import is_stack, joint_stack, stacked_screws
+from yumi_pin.resolution import resolved
 from yumi_pin.singularities.projection import project
-from yumi_pin.tolerances import BOUNDARY_F_TOL, BOUNDARY_STEP_TOL, MINOR_ZERO, WRIST_GUARD
+from yumi_pin.tolerances import BOUNDARY_F_TOL, BOUNDARY_STEP_TOL, MINOR_ZERO, RATIO_FLOOR, WRIST_GUARD
 
 __all__ = [
     "ConfigLabel",
@@ -69,7 +70,8 @@ def jacobian_minor(q: ArrayLike | State, joint: int | None = None, *, arm: Arm |
 
     J in the seed's screw form ``[angular; linear]`` about the base origin, linear rows divided by
     the arm's characteristic length (:func:`yumi_pin.dimensionless_jacobian`), so it is dimensionless.
-    Needs a 7-joint arm (the minor is then 6x6).
+    Needs a 7-joint arm (the minor is then 6x6). A minor below :data:`yumi_pin.tolerances.MINOR_ZERO`
+    in size is rounding and is returned as 0.0.
     """
     state = as_state(q, arm)
     if state.arm.nq != 7:
@@ -80,7 +82,7 @@ def jacobian_minor(q: ArrayLike | State, joint: int | None = None, *, arm: Arm |
         joint = _label_joints(state.arm)[2]
     if isinstance(joint, bool) or not isinstance(joint, int | np.integer) or joint not in range(1, 8):
         raise ValueError(f"joint must be 1..7 (a whole number), got {joint!r}")
-    return float(np.linalg.det(np.delete(state.screws, joint - 1, axis=1)))
+    return resolved(np.linalg.det(np.delete(state.screws, joint - 1, axis=1)), MINOR_ZERO)
 
 
 def config_label(q: ArrayLike | State, *, arm: Arm | None = None) -> ConfigLabel:
@@ -102,7 +104,7 @@ def config_label(q: ArrayLike | State, *, arm: Arm | None = None) -> ConfigLabel
 
 def _sign(minors: np.ndarray) -> np.ndarray:
     """The sign of each minor, 0 within :data:`yumi_pin.tolerances.MINOR_ZERO` of zero."""
-    return np.where(np.abs(minors) < MINOR_ZERO, 0.0, np.sign(minors))
+    return np.sign(resolved(minors, MINOR_ZERO))
 
 
 def stacked_config_labels(q: ArrayLike, *, arm: Arm | None = None) -> np.ndarray:
@@ -153,7 +155,10 @@ class KinematicLimitation:
     of the same 6x6 matrix; ``distance``: joint-space distance (rad, Euclidean over the joints) to
     ``boundary``, the nearest pose on the third boundary found by projecting ``q`` onto it (a local
     nearest point: the step from ``q`` is normal to the surface there), or NaN with ``boundary``
-    None if the projection did not converge.
+    None if the projection did not converge. Figures below what the arithmetic resolves are 0.0:
+    ``det`` below :data:`yumi_pin.tolerances.MINOR_ZERO`, ``sv_ratio`` below
+    :data:`yumi_pin.tolerances.RATIO_FLOOR`, ``distance`` below
+    :data:`yumi_pin.tolerances.DISTANCE_FLOOR`.
 
     The surface ``det J_-3 = 0`` also contains the whole wrist boundary q6 = 0 (axes 5 and 7
     coincide there, so two columns of J_-3 are equal). That is the second boundary, not this one,
@@ -195,11 +200,10 @@ def kinematic_limitation(
     boundary = sol.q if sol.converged else None
     if boundary is not None and abs(_minor_and_gradient(state.at(boundary), redundant)[0]) > BOUNDARY_F_TOL:
         boundary = None
-    distance = float(np.linalg.norm(boundary - state.q)) if boundary is not None else float("nan")
     return KinematicLimitation(
-        det=det,
-        sv_ratio=float(sv[-1] / sv[0]),
-        distance=distance,
+        det=resolved(det, MINOR_ZERO),
+        sv_ratio=resolved(sv[-1] / sv[0], RATIO_FLOOR),
+        distance=sol.distance if boundary is not None else math.nan,
         boundary=boundary,
         within_limits=state.arm.within_limits(state.q),
     )

@@ -19,7 +19,9 @@ from yumi_pin.arms import Arm, resolve
 from yumi_pin.geometry import cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics.stacked import stacked_screws
+from yumi_pin.resolution import resolved
 from yumi_pin.singularities.dependencies import balanced_screws, circuits, screw_rank
+from yumi_pin.tolerances import RATIO_FLOOR
 
 __all__ = ["DeficiencySearch", "LowestRank", "lowest_rank"]
 
@@ -61,8 +63,10 @@ def _screws(q: np.ndarray, arm: Arm) -> np.ndarray:
 @dataclass(frozen=True)
 class DeficiencySearch:
     """The search for rank ``full_rank - k``: ``best`` = the smallest ``f_k`` (sum of the k smallest
-    balanced singular values, dimensionless) reached by any start, at pose ``q`` (rad, (nq,),
-    read-only); ``reached`` = how many starts landed on a pose of verified rank <= full_rank - k."""
+    balanced singular values, dimensionless; 0.0 below :data:`yumi_pin.tolerances.RATIO_FLOOR`,
+    where it is rounding) reached by any start, at pose ``q`` (rad, (nq,), read-only; the first such
+    start where several are exact); ``reached`` = how many starts landed on a pose of verified
+    rank <= full_rank - k."""
 
     k: int
     best: float
@@ -330,6 +334,7 @@ def lowest_rank(
     for k in range(1, m):
         q, f = _descend(draw(), arm, cols, m, k, bounds)
         got = np.array([screw_rank(s) for s in subset(q)])
+        f = resolved(f, RATIO_FLOOR)  # rounding below it: exact landings tie, the first start is taken
         best = int(np.argmin(f))
         searches.append(DeficiencySearch(k, float(f[best]), int(np.sum(got <= m - k)), q[best]))
         poses.append(q)
@@ -337,10 +342,13 @@ def lowest_rank(
     rank = int(np.concatenate(verified).min())
     lowest = np.concatenate(poses)[np.concatenate(verified) == rank]
     balanced = np.array([balanced_screws(s) for s in subset(lowest)])
-    excess = np.linalg.svd(balanced, compute_uv=False)[:, rank:].sum(axis=1)  # 0 at an exact pose
+    # 0 at an exact pose; below RATIO_FLOOR it is rounding, so the exact landings tie and the first
+    # in the order of the starts is taken (the smallest rounding would pick another on another machine)
+    excess = resolved(np.linalg.svd(balanced, compute_uv=False)[:, rank:].sum(axis=1), RATIO_FLOOR)
     pick = int(np.argmin(excess))
     pose, screws = lowest[pick], subset(lowest)[pick]
     sv = np.linalg.svd(balanced[pick], compute_uv=False)
+    sv = resolved(sv, RATIO_FLOOR * sv[0])
     found = tuple(tuple(numbers[i - 1] for i in c) for c in circuits(screws))
     return LowestRank(
         arm.name, numbers, m, rank, pose, sv, found, tuple(searches), starts, seed, within_limits

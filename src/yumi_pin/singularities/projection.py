@@ -19,15 +19,31 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.immutable import read_only
-from yumi_pin.tolerances import MAX_STEP, PROJECTION_STEP_TOL, SINGULAR_F_TOL, STALL_STEPS
+from yumi_pin.resolution import resolved
+from yumi_pin.tolerances import (
+    DISTANCE_FLOOR,
+    ILL_CONDITIONED,
+    MAX_STEP,
+    PROJECTION_RCOND,
+    PROJECTION_STEP_TOL,
+    SINGULAR_F_TOL,
+    STALL_STEPS,
+)
 from yumi_pin.validation import whole
 
-__all__ = ["MAX_STEP", "Projection", "project"]
+__all__ = ["MAX_STEP", "Projection", "joint_distance", "project"]
 
 Equations = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 #: The most steps a projection may be asked for (``max_iter``): each is one Jacobian and one solve.
 MAX_ITER_CAP = 100_000
+
+
+def joint_distance(x: ArrayLike, start: ArrayLike) -> float | np.ndarray:
+    """Joint-space Euclidean distance (rad) between poses, one pair or the rows of (B, n) stacks;
+    0.0 below :data:`yumi_pin.tolerances.DISTANCE_FLOOR` (a start already on a set lands ~1e-16 away,
+    other digits on another machine)."""
+    return resolved(np.linalg.norm(np.subtract(x, start), axis=-1), DISTANCE_FLOOR)
 
 
 @dataclass(frozen=True, eq=False)
@@ -55,8 +71,9 @@ class Projection:
 
     @property
     def distance(self) -> float:
-        """Joint-space distance from ``start`` to ``q`` (rad)."""
-        return float(np.linalg.norm(self.q - self.start))
+        """Joint-space distance from ``start`` to ``q`` (rad); 0.0 below
+        :data:`yumi_pin.tolerances.DISTANCE_FLOOR` (a start already on the set lands ~1e-16 away)."""
+        return joint_distance(self.q, self.start)
 
 
 def project(
@@ -82,7 +99,12 @@ def project(
     is also how well the distance is known. Where strata of the set meet, the steps can stay below
     ``step_tol`` without the residual reaching ``f_tol``, or shrink only linearly: with
     ``stall_f_tol`` given, the pose is accepted (``stalled``) with ``|F| < stall_f_tol`` after
-    :data:`yumi_pin.tolerances.STALL_STEPS` such steps, or after ``max_iter`` steps. ``arm``
+    :data:`yumi_pin.tolerances.STALL_STEPS` such steps, or after ``max_iter`` steps; and at once
+    where the linearised equations are ill-conditioned (singular values below
+    :data:`yumi_pin.tolerances.ILL_CONDITIONED` of the largest, as where sheets of the set cross),
+    since the next step there would be decided by the last bits of the arithmetic. Each step is the
+    minimum-norm least-squares solution of the linearised equations, from an SVD of their Jacobian
+    (``numpy.linalg.lstsq`` with the cutoff :data:`yumi_pin.tolerances.PROJECTION_RCOND`). ``arm``
     (default YuMi) gives the number of joints ``q`` must have.
     """
     nq = resolve(arm).nq
@@ -94,11 +116,16 @@ def project(
     still = 0  # consecutive steps below step_tol
     for it in range(max_iter):
         f, a = equations(x, u)
+        residual = float(np.linalg.norm(f))
         if extra_weight != 1.0:
             a = np.concatenate([a[:, :nq], a[:, nq:] / extra_weight], axis=1)
         target = np.concatenate([q - x, np.zeros(u.size)])
-        lam = np.linalg.lstsq(a @ a.T, a @ target + f, rcond=None)[0]
-        step = target - a.T @ lam
+        # the step nearest to the target that solves the linearised equations: by an SVD of A itself
+        # (the normal equations A A^T square its condition number)
+        z, _, _, sv = np.linalg.lstsq(a, a @ target + f, rcond=PROJECTION_RCOND)
+        if stall_f_tol is not None and residual < stall_f_tol and sv[-1] < ILL_CONDITIONED * sv[0]:
+            return Projection(x, q, u, True, residual, it + 1, True)  # on the set; the next step is noise
+        step = target - z
         step[nq:] /= extra_weight
         size = float(np.linalg.norm(step[:nq]))
         if size > MAX_STEP:  # on the way: the pose moves by capped steps, the auxiliary unknowns freely
@@ -107,7 +134,6 @@ def project(
             step = 0.5 * step
         previous = size
         x, u = x + step[:nq], u + step[nq:]
-        residual = float(np.linalg.norm(f))
         still = still + 1 if size < step_tol else 0
         exact = residual < f_tol
         stalled = not exact and stall_f_tol is not None and still >= STALL_STEPS and residual < stall_f_tol

@@ -1,0 +1,63 @@
+"""The same answers on another machine: what the commands print does not hang on the last bit.
+
+numpy's OpenBLAS picks its kernel by CPU, so the same wheel rounds differently on another machine.
+``OPENBLAS_CORETYPE=Prescott`` forces another kernel on this one; each command here runs in a fresh
+process under the machine's own kernel and under that one, and must print the same text. (The
+whole suite also runs under Prescott in .ci/run.)
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from yumi_pin import paper_examples, singular_value_ratio, tables
+
+#: Commands whose printed figures are all well above rounding, and one of each kind of pose: the
+#: main job, an exactly singular pose, a rank-4 combination, an unlisted singular pose, a regular one
+#: (ABB's kinematic limitation), the iiwa from a pose where its solve crosses two sheets of its
+#: singular set (q4 = 0 and q6 = 0; it landed on two machines 32 deg apart).
+COMMANDS = [
+    ["tables"],
+    ["classify", "30", "0", "30", "-90", "30", "0", "30"],
+    ["classify", "30", "0", "99.09", "34.29", "-80.53", "0", "30"],
+    ["classify", "30", "0", "100.28", "71.62", "10.92", "52.33", "30"],
+    ["classify", "30", "-89.48", "17.32", "-62.73", "122", "80.72", "30"],
+    ["classify", "--arm", "iiwa", "10", "-20", "30", "40", "50", "60", "70"],
+    ["lowest-rank"],
+]
+KERNELS = (None, "Prescott")
+
+
+def _printed(argv: list[str], kernel: str | None) -> str:
+    env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")}
+    if kernel is not None:
+        env["OPENBLAS_CORETYPE"] = kernel
+    done = subprocess.run(
+        [sys.executable, "-m", "yumi_pin", *argv], capture_output=True, text=True, env=env, timeout=300
+    )
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
+@pytest.mark.parametrize("argv", COMMANDS, ids=" ".join)
+def test_another_blas_kernel_prints_the_same(argv):
+    first, second = (_printed(argv, kernel) for kernel in KERNELS)
+    assert first == second
+
+
+def test_an_exactly_singular_example_has_ratio_zero():
+    # A1a, A1b, B1a, B1b are exact as printed (two axes coincide): their ratio is rounding, 1e-17 or so
+    # with digits that change with the kernel, and is reported as 0.0; the other examples are 1e-7 or
+    # more and keep their value
+    exact = {"A1a", "A1b", "B1a", "B1b"}
+    for ex in paper_examples():
+        ratio = singular_value_ratio(ex.q)
+        assert (ratio == 0.0) == (ex.case in exact), ex.case
+    rows = {r.case: r for r in tables()}
+    assert rows["A1a"].sv_ratio == 0.0 and rows["A1c"].sv_ratio == pytest.approx(9.9e-5, rel=0.01)
+    assert np.isfinite([r.sv_ratio for r in rows.values()]).all()
