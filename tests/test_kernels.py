@@ -20,7 +20,8 @@ from yumi_pin import paper_examples, singular_value_ratio, tables
 #: Commands whose printed figures are all well above rounding, and one of each kind of pose: the
 #: main job, an exactly singular pose, a rank-4 combination, an unlisted singular pose, a regular one
 #: (ABB's kinematic limitation), the iiwa from a pose where its solve crosses two sheets of its
-#: singular set (q4 = 0 and q6 = 0; it landed on two machines 32 deg apart).
+#: singular set (q4 = 0 and q6 = 0; it landed 40 deg away under one kernel and nowhere under the
+#: other), the lowest-rank search, IK from a robtarget (its residuals are rounding), an escape.
 COMMANDS = [
     ["tables"],
     ["classify", "30", "0", "30", "-90", "30", "0", "30"],
@@ -29,6 +30,14 @@ COMMANDS = [
     ["classify", "30", "-89.48", "17.32", "-62.73", "122", "80.72", "30"],
     ["classify", "--arm", "iiwa", "10", "-20", "30", "40", "50", "60", "70"],
     ["lowest-rank"],
+    [
+        "ik",
+        "--robtarget",
+        "[[-49.149448,-158.462179,269.592553],[0.34137,0.819901,0.392957,-0.238355],[-1,1,2,4],"
+        "[8.149789,9E+09,9E+09,9E+09,9E+09,9E+09]]",
+        "--rapid",
+    ],
+    ["escape", "30", "0", "30", "-90", "30", "30", "30"],
 ]
 KERNELS = (None, "Prescott")
 
@@ -44,7 +53,7 @@ def _printed(argv: list[str], kernel: str | None) -> str:
     return done.stdout
 
 
-@pytest.mark.parametrize("argv", COMMANDS, ids=" ".join)
+@pytest.mark.parametrize("argv", COMMANDS, ids=lambda a: " ".join(a)[:48])
 def test_another_blas_kernel_prints_the_same(argv):
     first, second = (_printed(argv, kernel) for kernel in KERNELS)
     assert first == second

@@ -44,6 +44,7 @@ __all__ = [
     "RATIO_FLOOR",
     "RELATION_RTOL",
     "REPRESENTATION_TOL",
+    "RESIDUAL_FLOOR",
     "RIGHT_ANGLE_RTOL",
     "ROUNDING_ALLOWANCE",
     "SEED_SIGN_TOL",
@@ -83,6 +84,11 @@ MINOR_ZERO: float = 1e-12
 #: are reported as 0.0 (:func:`yumi_pin.resolution.resolved`): their digits are rounding, and they
 #: differ from one machine to another.
 DISTANCE_FLOOR: float = 1e-12
+
+#: A pose residual below this (tool0 position, m; rotation and arm angle, rad) is rounding and is
+#: reported as 0.0: a pose computed through the chain's hundred or so operations on values of about
+#: 1 is exact to ~1e-15, and solutions are checked to :data:`IK_EXACT_TOL` (1e-10).
+RESIDUAL_FLOOR: float = 1e-12
 
 #: A ratio of singular values (smallest over largest) below this is reported as 0.0
 #: (:func:`yumi_pin.resolution.resolved`). The SVD is backward stable: it finds the smallest

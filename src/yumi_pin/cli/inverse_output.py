@@ -17,6 +17,7 @@ from yumi_pin.cli.json_output import dumps
 from yumi_pin.inverse import ArmAngleMap, Escape, IKResult, IKSolution
 from yumi_pin.inverse.rapid import format_jointtarget, format_robtarget, quadrant_matches, robtarget_conf
 from yumi_pin.redundancy import arm_angle
+from yumi_pin.tolerances import RESIDUAL_FLOOR
 
 __all__ = [
     "dumps",
@@ -128,7 +129,8 @@ def print_solutions(
             robtarget, jointtarget = _rapid(s.q, pose, s.config)
             print(f"    robtarget   {robtarget}\n    jointtarget {jointtarget}")
     worst = max(max(s.position_error for s in result), 0.0)
-    print(f"every solution reproduces tool0 to {worst * 1e3:.1e} mm and the arm angle to 1e-10 rad or better")
+    within = f"{worst * 1e3:.1e} mm" if worst else f"rounding (below {RESIDUAL_FLOOR * 1e3:g} mm)"
+    print(f"every solution reproduces tool0 to {within} and the arm angle to 1e-10 rad or better")
 
 
 def _map_report(m: ArmAngleMap, best, order: JointOrder | None = None) -> dict:
@@ -294,7 +296,8 @@ def print_escape(e: Escape, as_json: bool, rapid: bool, order: JointOrder | None
         how = _HOW.get(e.motion, f"the {e.motion}")
         print(f"escaped by {how}: {fixed(math.degrees(e.joint_motion), 3)} deg of joint motion")
         print(f"{f'q {unit}:':<{width}}{_deg(order.shown(e.q))}")
-        print(f"now {_away(e.singular_distance)}; tool0 held to {e.pose_error:.1e} (m + rad)")
+        held = f"{e.pose_error:.1e}" if e.pose_error else f"rounding (below {RESIDUAL_FLOOR:g})"
+        print(f"now {_away(e.singular_distance)}; tool0 held to {held} (m + rad)")
     else:
         print(f"cannot be escaped: {e.reason}")
     if e.reason and e.escaped:

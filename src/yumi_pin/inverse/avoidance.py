@@ -32,8 +32,9 @@ from yumi_pin.inverse.search import wrap
 from yumi_pin.inverse.solver import solve
 from yumi_pin.kinematics import as_state
 from yumi_pin.redundancy import arm_angle
+from yumi_pin.resolution import resolved
 from yumi_pin.singularities import classify, nearest_singular
-from yumi_pin.tolerances import IK_EXACT_TOL
+from yumi_pin.tolerances import IK_EXACT_TOL, RESIDUAL_FLOOR
 from yumi_pin.validation import positive
 
 __all__ = ["ESCAPE_CLEARANCE", "MAX_CLEARANCE", "Escape", "escape"]
@@ -62,7 +63,8 @@ class Escape:
     self-motion"``, ``"5-7 self-motion"``, ``"arm angle"``, ``"another solution"`` or None);
     ``joint_motion``: |q - start| (rad, each joint wrapped); ``singular_distance``: from q (rad);
     ``category``: the seed's category of ``start`` (A, B, C, None if not a listed case);
-    ``pose_error``: tool0 position (m) plus rotation (rad) error of q; ``reason``: why not escaped,
+    ``pose_error``: tool0 position (m) plus rotation (rad) error of q (0.0 below
+    :data:`yumi_pin.tolerances.RESIDUAL_FLOOR`: rounding); ``reason``: why not escaped,
     or why the answer is another solution; ``attempts``: each self-motion tried and the joint motion
     (rad) it needed to reach the clearance, None where it did not; ``within_limits`` and
     ``start_within_limits``: whether ``q`` and ``start`` are within the arm's joint limits.
@@ -97,7 +99,7 @@ def _distance(q: np.ndarray, arm: Arm) -> float:
 
 def _pose_error(q: np.ndarray, pose: np.ndarray, arm: Arm) -> float:
     err = pin.SE3(as_state(q, arm).fk).actInv(pin.SE3(pose))
-    return float(np.linalg.norm(err.translation) + np.linalg.norm(pin.log3(err.rotation)))
+    return resolved(np.linalg.norm(err.translation) + np.linalg.norm(pin.log3(err.rotation)), RESIDUAL_FLOOR)
 
 
 def _walk(path, start: np.ndarray, clearance: float, arm: Arm):

@@ -35,7 +35,8 @@ class IKSolution:
     wrapped to (-pi, pi]. ``alternatives`` (m, 7): every representative within the limits (q among
     them; empty outside). ``config``: the configuration label (s2, s6, sdet). ``position_error``
     (m) and ``rotation_error`` (rad): tool0 pose residuals, from Pinocchio; ``arm_angle_error``
-    (rad). ``algorithmic`` (computed on first use): the algorithmic singularities at q, in the arm
+    (rad); each 0.0 below :data:`yumi_pin.tolerances.RESIDUAL_FLOOR` (rounding). ``algorithmic``
+    (computed on first use): the algorithmic singularities at q, in the arm
     angle's ``convention`` and ``reference`` (they say so when the solution is at one).
     ``margin``: :func:`joint_margin` (rad). ``family``: at an algorithmic singularity (YuMi: q2 = 0 or
     q6 = 0) the pairs of coincident axes (a, b) along which the solutions form a continuum

@@ -21,8 +21,9 @@ from yumi_pin.inverse.results import IKResult, IKSolution
 from yumi_pin.inverse.search import roots, wrap
 from yumi_pin.kinematics import State, arm_model
 from yumi_pin.redundancy import arm_angle
+from yumi_pin.resolution import resolved
 from yumi_pin.singularities import config_label
-from yumi_pin.tolerances import IK_DUPLICATE_TOL, IK_EXACT_TOL, IK_FAMILY_TOL
+from yumi_pin.tolerances import IK_DUPLICATE_TOL, IK_EXACT_TOL, IK_FAMILY_TOL, RESIDUAL_FLOOR
 
 #: Members sampled along a continuum of solutions to pick the one with the largest margin.
 FAMILY_SAMPLES = 720
@@ -113,9 +114,9 @@ def _solution(q: np.ndarray, p: Problem, psi_target: float, model, data) -> IKSo
         config=config_label(state),
         within_limits=inside,
         arm_angle=psi,
-        position_error=pos,
-        rotation_error=rot,
-        arm_angle_error=dpsi,
+        position_error=resolved(pos, RESIDUAL_FLOOR),
+        rotation_error=resolved(rot, RESIDUAL_FLOOR),
+        arm_angle_error=resolved(dpsi, RESIDUAL_FLOOR),
         margin=joint_margin(q, p.arm),
         family=_families(q, p.arm),
         convention=p.convention,
