@@ -296,8 +296,9 @@ def print_escape(e: Escape, as_json: bool, rapid: bool, order: JointOrder | None
         how = _HOW.get(e.motion, f"the {e.motion}")
         print(f"escaped by {how}: {fixed(math.degrees(e.joint_motion), 3)} deg of joint motion")
         print(f"{f'q {unit}:':<{width}}{_deg(order.shown(e.q))}")
-        held = f"{e.pose_error:.1e}" if e.pose_error else f"rounding (below {RESIDUAL_FLOOR:g})"
-        print(f"now {_away(e.singular_distance)}; tool0 held to {held} (m + rad)")
+        floor = f"rounding (below {RESIDUAL_FLOOR:g} m + rad)"
+        held = f"{e.pose_error:.1e} (m + rad)" if e.pose_error else floor
+        print(f"now {_away(e.singular_distance)}; tool0 held to {held}")
     else:
         print(f"cannot be escaped: {e.reason}")
     if e.reason and e.escaped:
