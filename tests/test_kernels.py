@@ -15,7 +15,7 @@ import sys
 import numpy as np
 import pytest
 
-from yumi_pin import paper_examples, singular_value_ratio, tables
+from yumi_pin import classify, paper_examples, singular_value_ratio, tables
 
 #: Commands whose printed figures are all well above rounding, and one of each kind of pose: the
 #: main job, an exactly singular pose, a rank-4 combination, an unlisted singular pose, a regular one
@@ -70,3 +70,11 @@ def test_an_exactly_singular_example_has_ratio_zero():
     rows = {r.case: r for r in tables()}
     assert rows["A1a"].sv_ratio == 0.0 and rows["A1c"].sv_ratio == pytest.approx(9.9e-5, rel=0.01)
     assert np.isfinite([r.sv_ratio for r in rows.values()]).all()
+
+
+def test_a_reported_pose_has_no_rounding_for_a_zero():
+    # the pose classified of the {A1a, A1b} combination has q2 = q6 = 0 exactly; the solve gives
+    # q2 as -2.7e-17 deg or so, other digits on another kernel, and it is reported as 0.0
+    c = classify(np.radians([30, 0, 30, -90, 30, 0, 30]))
+    assert c.nearest[1] == 0.0 and c.nearest[5] == 0.0 and c.distance == 0.0
+    assert not any(v == 0 and np.signbit(v) for v in c.nearest)  # no negative zero either

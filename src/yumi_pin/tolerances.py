@@ -79,10 +79,10 @@ MAX_TOL: float = math.pi
 MINOR_ZERO: float = 1e-12
 
 #: A joint-space distance (rad) below this is zero: an exactly singular pose is singular at any
-#: tolerance, ``tol=0`` included (its distance to itself comes out ~1e-16, not 0). Distances and
-#: the joint values of a landing (:class:`yumi_pin.singularities.projection.Projection`) below it
-#: are reported as 0.0 (:func:`yumi_pin.resolution.resolved`): their digits are rounding, and they
-#: differ from one machine to another.
+#: tolerance, ``tol=0`` included (its distance to itself comes out ~1e-16, not 0). Distances below
+#: it, and the joint values below it of a reported pose (a classification's ``nearest``, the
+#: lowest-rank pose: :func:`yumi_pin.singularities.projection.landing`), are reported as 0.0
+#: (:func:`yumi_pin.resolution.resolved`): their digits are rounding, other on another machine.
 DISTANCE_FLOOR: float = 1e-12
 
 #: A pose residual below this (tool0 position, m; rotation and arm angle, rad) is rounding and is

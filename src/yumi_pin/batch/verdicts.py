@@ -17,6 +17,7 @@ import numpy as np
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.singularities import Classification, classify
+from yumi_pin.singularities.projection import landing
 
 __all__ = ["Verdict", "reference_verdicts", "verdict_of"]
 
@@ -40,7 +41,7 @@ class Verdict:
     case_distances: Mapping[str, float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "nearest", read_only(self.nearest))
+        object.__setattr__(self, "nearest", read_only(landing(self.nearest)))
         object.__setattr__(self, "case_distances", ReadOnlyMapping(dict(self.case_distances)))
 
 

@@ -34,7 +34,7 @@ from yumi_pin.kinematics import State, as_state
 from yumi_pin.singularities.cases import cases_of, nearly_dependent
 from yumi_pin.singularities.dependencies import balanced_screws, circuits, screw_rank
 from yumi_pin.singularities.nearest import nearest_singular, nearest_with_circuits
-from yumi_pin.singularities.projection import Projection
+from yumi_pin.singularities.projection import Projection, landing
 from yumi_pin.singularities.wrench import Wrench, lost_motion
 from yumi_pin.tolerances import DISTANCE_FLOOR, MAX_TOL, TOL
 from yumi_pin.validation import non_negative
@@ -60,7 +60,8 @@ class Classification:
       (there is no singularity to list) and for an arm without a catalogue;
     - ``circuits``: minimal dependent sets of joint screws at ``nearest`` (1-based joint numbers);
     - ``relations``/``conditions``: the line geometry of each circuit, as objects and as text;
-    - ``nearest``/``distance``: the pose classified (rad) and its joint-space distance (rad): of the
+    - ``nearest``/``distance``: the pose classified (rad; a joint value within
+      :data:`yumi_pin.tolerances.DISTANCE_FLOOR` of 0 is 0.0) and its joint-space distance (rad): of the
       exactly singular poses found within the tolerance, the one of lowest rank, then one where the
       most specific case holds, then the nearest (for a regular pose: the nearest singular pose
       found, beyond the tolerance, or None);
@@ -90,7 +91,7 @@ class Classification:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "q", read_only(self.q))
-        object.__setattr__(self, "nearest", read_only(self.nearest))
+        object.__setattr__(self, "nearest", read_only(landing(self.nearest)))
         object.__setattr__(self, "cases", tuple(self.cases))
         object.__setattr__(self, "circuits", tuple(tuple(c) for c in self.circuits))
         object.__setattr__(self, "relations", tuple(self.relations))

@@ -21,6 +21,7 @@ from yumi_pin.immutable import read_only
 from yumi_pin.kinematics.stacked import stacked_screws
 from yumi_pin.resolution import resolved
 from yumi_pin.singularities.dependencies import balanced_screws, circuits, screw_rank
+from yumi_pin.singularities.projection import landing
 from yumi_pin.tolerances import RATIO_FLOOR
 
 __all__ = ["DeficiencySearch", "LowestRank", "lowest_rank"]
@@ -346,7 +347,7 @@ def lowest_rank(
     # in the order of the starts is taken (the smallest rounding would pick another on another machine)
     excess = resolved(np.linalg.svd(balanced, compute_uv=False)[:, rank:].sum(axis=1), RATIO_FLOOR)
     pick = int(np.argmin(excess))
-    pose, screws = lowest[pick], subset(lowest)[pick]
+    pose, screws = landing(lowest[pick]), subset(lowest)[pick]
     sv = np.linalg.svd(balanced[pick], compute_uv=False)
     sv = resolved(sv, RATIO_FLOOR * sv[0])
     found = tuple(tuple(numbers[i - 1] for i in c) for c in circuits(screws))

@@ -31,7 +31,7 @@ from yumi_pin.tolerances import (
 )
 from yumi_pin.validation import whole
 
-__all__ = ["MAX_STEP", "Projection", "joint_distance", "project"]
+__all__ = ["MAX_STEP", "Projection", "joint_distance", "landing", "project"]
 
 Equations = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
 
@@ -44,6 +44,13 @@ def joint_distance(x: ArrayLike, start: ArrayLike) -> float | np.ndarray:
     0.0 below :data:`yumi_pin.tolerances.DISTANCE_FLOOR` (a start already on a set lands ~1e-16 away,
     other digits on another machine)."""
     return resolved(np.linalg.norm(np.subtract(x, start), axis=-1), DISTANCE_FLOOR)
+
+
+def landing(x: ArrayLike | None) -> np.ndarray | None:
+    """A pose found by a solve, as it is reported (rad): a joint value within
+    :data:`yumi_pin.tolerances.DISTANCE_FLOOR` of 0 is 0.0 (an exact 0, as on a q2 = 0 stratum,
+    comes out of the solve as +-1e-16, other digits on another machine). None stays None."""
+    return None if x is None else resolved(x, DISTANCE_FLOOR)
 
 
 @dataclass(frozen=True, eq=False)
