@@ -361,7 +361,7 @@ def test_bad_npy_files(capsys, tmp_path):
     np.save(path, nan)
     code, out, err = run(capsys, "classify", "--file", str(path), "--abb")
     assert code == 2 and "row 2: a pose must be 7 finite numbers, got eax_a=nan" in err
-    assert out.count("row ") == 2  # the rows before it are classified
+    assert "row " not in out  # the file is checked before any pose is classified
 
 
 SIX = ["1", "2", "3", "4", "5", "6"]

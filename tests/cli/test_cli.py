@@ -299,9 +299,8 @@ def test_classify_bad_files_name_the_line(capsys, tmp_path, content, message):
     code, out, err = run(capsys, "classify", "--file", str(path))
     assert code == 2
     assert message in err and "Traceback" not in err and err.count("\n") == 1
-    # the rows before the bad one are classified and written (streamed), none after it
-    good = content.count("1,2,3,4,5,6,7\n")
-    assert out.count("line ") == good
+    # the whole file is checked before the work starts: nothing is classified or written
+    assert "line " not in out
 
 
 def test_classify_csv_from_a_spreadsheet(capsys, tmp_path):

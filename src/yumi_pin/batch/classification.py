@@ -16,6 +16,7 @@ import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -24,6 +25,7 @@ from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch.screening import clearance, pose_stack, screen
 from yumi_pin.batch.vectorised import verdicts as vectorised_verdicts
 from yumi_pin.batch.verdicts import Verdict, reference_verdicts
+from yumi_pin.immutable import read_only
 from yumi_pin.singularities.classification import tolerance
 from yumi_pin.validation import callback
 
@@ -105,12 +107,13 @@ class BatchClassification:
     def __len__(self) -> int:
         return len(self.q)
 
-    @property
+    @cached_property
     def within_limits(self) -> np.ndarray:
-        """(N,) bool: whether each pose of :attr:`q` is within the arm's joint limits."""
-        return np.all((self.q >= self.arm.lower) & (self.q <= self.arm.upper), axis=1)
+        """(N,) bool, read-only: whether each pose of :attr:`q` is within the arm's joint limits
+        (computed once)."""
+        return read_only(np.all((self.q >= self.arm.lower) & (self.q <= self.arm.upper), axis=1), copy=False)
 
-    @property
+    @cached_property
     def case_names(self) -> tuple[str, ...]:
         """The arm's case labels in catalogue order (bit i of ``cases`` is ``case_names[i]``)."""
         return () if self.arm.cases is None else tuple(self.arm.cases.names)

@@ -17,22 +17,28 @@ from yumi_pin.batch.bounds import screen_bound
 from yumi_pin.kinematics.stacked import joint_stack
 from yumi_pin.singularities.classification import tolerance
 
-__all__ = ["CHUNK", "ENGINES", "clearance", "engine_of", "pose_stack", "screen"]
+__all__ = ["CHUNK", "COMPILED_MIN", "ENGINES", "clearance", "engine_of", "pose_stack", "screen"]
 
 #: Poses per chunk: numpy's temporaries stay in cache at 1e4 (about 5 MB of them); the compiled
 #: kernel keeps no temporaries, so it takes bigger chunks (:func:`_chunk`).
 CHUNK: int = 10_000
-#: ``"auto"`` (numba when installed, else numpy), ``"numba"``, ``"numpy"``.
+#: ``"auto"`` (numba when installed and the stack is large, else numpy), ``"numba"``, ``"numpy"``.
 ENGINES: tuple[str, ...] = ("auto", "numba", "numpy")
+#: The fewest poses for which ``"auto"`` takes the compiled kernel: loading it (numba's import and
+#: its disk cache, about 0.5 s; the first process ever also compiles, about 6 s) costs more than the
+#: numpy kernel takes for fewer poses (about 120,000 a second).
+COMPILED_MIN: int = 20_000
 
 
-def engine_of(engine: str) -> str:
-    """The engine that ``engine`` means here: ``"numba"`` or ``"numpy"``; ``ValueError`` for an unknown
-    name, ``ImportError`` for ``"numba"`` without numba."""
+def engine_of(engine: str, poses: int | None = None) -> str:
+    """The engine that ``engine`` means here for a stack of ``poses`` poses (None: a large one):
+    ``"numba"`` or ``"numpy"``; ``ValueError`` for an unknown name, ``ImportError`` for ``"numba"``
+    without numba. ``"auto"`` is numba when it is installed and ``poses >= COMPILED_MIN``."""
     if engine not in ENGINES:
         raise ValueError(f"unknown engine {engine!r}; use one of {', '.join(ENGINES)}")
     if engine == "auto":
-        return "numba" if kernels.have_numba() else "numpy"
+        large = poses is None or poses >= COMPILED_MIN
+        return "numba" if large and kernels.have_numba() else "numpy"
     if engine == "numba" and not kernels.have_numba():
         raise ImportError("the numba engine needs numba: pip install 'yumi-pin[fast]'")
     return engine
@@ -84,8 +90,9 @@ def screen(
     if arm.nq < 6:
         raise ValueError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
     t = tolerance(tol, tol_deg)
-    which = engine_of(engine)
+    engine_of(engine, 0)  # an unknown name is refused before the poses are read
     stack, single = pose_stack(q, arm)
+    which = engine_of(engine, len(stack))
     size = _chunk(chunk, which)
     bound = screen_bound(arm)
     kernel = kernels.numba_flags if which == "numba" else kernels.numpy_flags
@@ -108,8 +115,9 @@ def clearance(
     arm = resolve(arm)
     if arm.nq < 6:
         raise ValueError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
-    which = engine_of(engine)
+    engine_of(engine, 0)
     stack, single = pose_stack(q, arm)
+    which = engine_of(engine, len(stack))
     size = _chunk(chunk, which)
     bound = screen_bound(arm)
     measures = kernels.numba_measures if which == "numba" else kernels.numpy_measures

@@ -24,7 +24,7 @@ from yumi_pin.cli.batch_output import make_writer
 from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.cli.json_output import dumps
 from yumi_pin.cli.limits import add_strict_limits, check_stack_limits, describe_outside, warn
-from yumi_pin.cli.poses import count_poses, iter_pose_chunks
+from yumi_pin.cli.poses import checked_pose_chunks, count_poses, iter_pose_chunks
 from yumi_pin.files import output_file
 
 __all__ = [
@@ -50,7 +50,8 @@ def add_batch_options(p: argparse.ArgumentParser) -> None:
         "--engine",
         choices=ENGINES,
         default="auto",
-        help="screening kernel: numba (compiled; the 'fast' extra) or numpy; auto picks numba when installed",
+        help="screening kernel: numba (compiled; the 'fast' extra) or numpy; auto picks numba when installed "
+        "and the chunk is large enough to pay for loading it",
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
 
@@ -92,8 +93,10 @@ def open_output(path: str | None) -> Iterator[TextIO]:
 
 
 def _engine(name: str) -> str:
+    """``name`` checked (numba installed for ``numba``); ``auto`` stays ``auto``: the stack's size decides."""
     try:
-        return engine_of(name)
+        engine_of(name)
+        return name
     except ImportError as exc:
         raise UsageError(str(exc)) from None
 
@@ -102,8 +105,8 @@ def classify_file(args: argparse.Namespace, kind: str, arm: Arm = YUMI) -> int:
     """``classify --file``: every pose of the file, through the batch engine, written as ``kind``."""
     engine = _engine(args.engine)
     order = JointOrder.of(args, arm)
-    chunks = iter_pose_chunks(args.file, args.rad, arm, abb=order.abb)
-    first = next(chunks)  # a file that is unreadable from the start fails before anything is written
+    chunks = iter(checked_pose_chunks(args.file, args.rad, arm, abb=order.abb))
+    first = next(chunks)  # a bad file fails before anything is written
     outside, total, example = 0, 0, None
     with open_output(args.output) as out, progress_bar(count_poses(args.file), args.quiet) as advance:
         writer = make_writer(kind, out, len(first.q[0]), order)
