@@ -8,8 +8,7 @@ import pytest
 import yumi_pin as y
 from conftest import RANK4_DEG
 from yumi_pin import YUMI, Arm
-from yumi_pin.batch import BatchClassification, classify_batch
-from yumi_pin.batch.verdicts import reference_verdicts
+from yumi_pin.batch import BatchClassification, analyse, classify_batch
 from yumi_pin.seed import UNLISTED_SINGULAR_DEG, paper_examples
 from yumi_pin.tolerances import TOL
 
@@ -35,7 +34,7 @@ def batch(mixed) -> BatchClassification:
 def test_equal_to_classify_on_every_flagged_pose(mixed, batch):
     idx = np.flatnonzero(batch.flagged)
     assert idx.size >= 51  # every example, variant and special pose, and some random ones
-    expected = reference_verdicts(mixed[idx], TOL)
+    expected = analyse(mixed[idx], TOL, method="reference")
     for i, v in zip(idx, expected, strict=True):
         assert batch.rank[i] == v.rank and batch.singular[i] == v.singular, i
         assert batch.case_labels(i) == v.cases and bool(batch.listed[i]) == bool(v.listed), i

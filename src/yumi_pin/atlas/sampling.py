@@ -27,8 +27,8 @@ import numpy as np
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch import BatchClassification, classify_batch
-from yumi_pin.batch.vectorised import nearest_singular_rows
 from yumi_pin.immutable import read_only
+from yumi_pin.singularities.nearest import nearest_singular_rows
 
 __all__ = ["Atlas", "CaseCount", "Family", "atlas", "landings", "starts"]
 
@@ -175,11 +175,13 @@ def starts(arm: Arm | str | None = None, samples: int = 300, seed: int = 0, with
 
 def _land(job: tuple[np.ndarray, Arm]) -> np.ndarray:
     q, arm = job
-    x, ok = nearest_singular_rows(arm, q)
+    first = nearest_singular_rows(q, arm=arm)
+    x, ok = np.array(first.q), first.converged
     how = np.where(ok, 1.0, 0.0)
     redo = np.flatnonzero(~ok)
     if redo.size:  # the rank-5 solve fails where strata meet: project onto the rank-4 set instead
-        x2, ok2 = nearest_singular_rows(arm, q[redo], 2)
+        second = nearest_singular_rows(q[redo], 2, arm=arm)
+        x2, ok2 = second.q, second.converged
         x[redo[ok2]], how[redo[ok2]] = x2[ok2], 2.0
     x = np.remainder(x + math.pi, 2 * math.pi) - math.pi  # the same pose, each joint in [-pi, pi)
     x[how == 0] = np.nan

@@ -20,7 +20,7 @@ from yumi_pin.batch.bounds import ScreenBound, screen_bound
 from yumi_pin.batch.classification import BatchClassification, analyse, classify_batch
 from yumi_pin.batch.paths import PathReport, Segment, check_path
 from yumi_pin.batch.screening import clearance, screen
-from yumi_pin.batch.verdicts import Verdict
+from yumi_pin.singularities.engine import Verdict
 
 __all__ = [
     "BatchClassification",

@@ -23,10 +23,9 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch.screening import clearance, pose_stack, screen
-from yumi_pin.batch.vectorised import verdicts as vectorised_verdicts
-from yumi_pin.batch.verdicts import Verdict, reference_verdicts
 from yumi_pin.immutable import read_only
 from yumi_pin.singularities.classification import tolerance
+from yumi_pin.singularities.engine import Verdict, verdicts
 from yumi_pin.validation import callback
 
 __all__ = ["ANALYSIS_CHUNK", "BatchClassification", "analyse", "circuit_slots", "classify_batch"]
@@ -241,14 +240,18 @@ def analyse(
     q: np.ndarray, tol: float, arm: Arm | None = None, *, method: str = "vectorised"
 ) -> list[Verdict]:
     """The full analysis of every row of ``q`` ((M, n), rad) at ``tol`` (rad): one :class:`Verdict`
-    each, equal to :func:`yumi_pin.classify`. ``method``: ``"vectorised"`` (many poses at a time) or
-    ``"reference"`` (``classify`` pose by pose)."""
+    each, equal to :func:`yumi_pin.classify` (the same engine,
+    :func:`yumi_pin.singularities.engine.verdicts`). ``method``: ``"vectorised"`` (all rows in one
+    stack) or ``"reference"`` (a stack of one pose at a time, as ``classify`` runs it; the same
+    results, slower)."""
     arm = resolve(arm)
     _method(method)
+    q = np.asarray(q, dtype=float)
     if len(q) == 0:
         return []
-    fn = vectorised_verdicts if method == "vectorised" else reference_verdicts
-    return fn(np.asarray(q, dtype=float), tol, arm)
+    if method == "vectorised":
+        return verdicts(q, tol, arm)
+    return [verdicts(row[None], tol, arm)[0] for row in q]
 
 
 def _method(method: str) -> str:

@@ -224,11 +224,13 @@ class State:
 
 def brackets(s: np.ndarray) -> np.ndarray:
     """``D[k, i] = [S_k, S_i]`` for k < i, else 0: the derivatives of the screws ``s`` (6 x n,
-    ``[angular; linear]``) with respect to the joint values, (n, n, 6)."""
-    n = s.shape[1]
-    w, v = s[:3].T, s[3:].T
-    wk, vk, wi, vi = w[:, None], v[:, None], w[None, :], v[None, :]
-    bracket = np.concatenate([cross3(wk, wi), cross3(wk, vi) + cross3(vk, wi)], axis=2)
+    ``[angular; linear]``, or a stack (..., 6, n)) with respect to the joint values, (n, n, 6) or
+    (..., n, n, 6). The one implementation: the per-pose states and the stacked solves use it."""
+    s = np.asarray(s, dtype=float)
+    n = s.shape[-1]
+    w, v = np.swapaxes(s[..., :3, :], -1, -2), np.swapaxes(s[..., 3:, :], -1, -2)
+    wk, vk, wi, vi = w[..., :, None, :], v[..., :, None, :], w[..., None, :, :], v[..., None, :, :]
+    bracket = np.concatenate([cross3(wk, wi), cross3(wk, vi) + cross3(vk, wi)], axis=-1)
     later = np.arange(n)[None, :] > np.arange(n)[:, None]
     return bracket * later[:, :, None]
 

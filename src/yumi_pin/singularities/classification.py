@@ -19,7 +19,6 @@ the first and last joints, which do not change the axes' relative geometry, do n
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -31,12 +30,10 @@ from yumi_pin.arms import Arm, resolve
 from yumi_pin.geometry import LineRelation, describe
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.kinematics import State, as_state
-from yumi_pin.singularities.cases import cases_of, nearly_dependent
-from yumi_pin.singularities.dependencies import balanced_screws, circuits, screw_rank
-from yumi_pin.singularities.nearest import nearest_singular, nearest_with_circuits
-from yumi_pin.singularities.projection import Projection, landing
+from yumi_pin.singularities.engine import Verdict, refuse_short, verdicts
+from yumi_pin.singularities.projection import landing
 from yumi_pin.singularities.wrench import Wrench, lost_motion
-from yumi_pin.tolerances import DISTANCE_FLOOR, MAX_TOL, TOL
+from yumi_pin.tolerances import MAX_TOL, TOL
 from yumi_pin.validation import non_negative
 
 __all__ = ["Classification", "classify", "tolerance"]
@@ -166,14 +163,6 @@ def tolerance(tol: float | None = None, tol_deg: float | None = None) -> float:
     return value
 
 
-@dataclass
-class _Candidate:
-    sol: Projection
-    rank: int
-    circuits: list[tuple[int, ...]]
-    specificity: int  # sum of the sizes of the case's circuits; large when no case holds
-
-
 def classify(
     q: ArrayLike | State, *, tol: float | None = None, tol_deg: float | None = None, arm: Arm | None = None
 ) -> Classification:
@@ -202,84 +191,36 @@ def classify(
        of the pose classified.
     """
     state = as_state(q, arm)
-    arm = state.arm
-    if arm.nq < 6:
-        raise ValueError(
-            f"classification needs six joints or more; the arm {arm.name!r} has {arm.nq}, "
-            "so it is never of rank 6"
-        )
+    refuse_short(state.arm)
     tol = tolerance(tol, tol_deg)
-    catalogue = arm.cases
-    generic = nearest_singular(state, 1)
-
-    def within(sol: Projection) -> bool:
-        return sol.converged and sol.distance <= tol + DISTANCE_FLOOR
-
-    if generic.converged and not within(generic):
-        return _regular(state, tol, generic)
-    candidates: list[_Candidate] = []
-    case_distances: dict[str, float] = {}
-
-    def consider(sol: Projection, sets: tuple[tuple[int, ...], ...] | None) -> tuple[str, ...]:
-        if not within(sol):
-            return ()
-        screws = state.at(sol.q).screws
-        rank = screw_rank(screws)
-        if rank == 6:
-            return ()  # the solve ended on a pose the rank test does not call singular
-        found = circuits(screws)
-        holding = cases_of(found, arm)
-        if sets is not None and not all(tuple(c) in found for c in sets):
-            return ()  # dependent only because a smaller circuit is there: not this case
-        specificity = sum(len(c) for c in sets) if sets is not None and holding else 10**6
-        candidates.append(_Candidate(sol, rank, found, specificity))
-        return holding
-
-    consider(generic, None)
-    if catalogue is not None:
-        balanced = balanced_screws(state.screws)
-        for case in catalogue.primaries:
-            if all(nearly_dependent(balanced, c, tol) for c in case.circuits):
-                sol = nearest_with_circuits(state, case.circuits)
-                if case.name in consider(sol, case.circuits):
-                    case_distances[case.name] = sol.distance
-        for name in list(case_distances):
-            for twin in catalogue.twins_of(name):
-                case_distances[twin] = case_distances[name]
-        primaries = [n for n in case_distances if catalogue.get(n).twin is None]
-        for a, b in itertools.combinations(primaries, 2):
-            ca, cb = catalogue.get(a).circuits, catalogue.get(b).circuits
-            sets = tuple(sorted({*ca, *cb}))
-            if len(sets) > max(len(ca), len(cb)):
-                consider(nearest_with_circuits(state, sets), sets)
-    consider(nearest_singular(state, 2), None)
-    if not candidates:
-        return _regular(state, tol, generic)
-    # the lowest rank; then one of the arm's cases, the most specific (smallest circuits); then the nearest
-    chosen = min(candidates, key=lambda c: (c.rank, c.specificity, c.sol.distance))
-    at = state.at(chosen.sol.q)
+    v = verdicts(state.q[None], tol, state.arm)[0]
+    if not v.singular:
+        return _regular(state, tol, v)
+    at = state.at(v.nearest)
     axes = at.joint_axes
-    cases = cases_of(chosen.circuits, arm)
     return Classification(
         q=state.q,
-        rank=chosen.rank,
+        rank=v.rank,
         singular=True,
-        cases=cases,
-        listed=None if catalogue is None else bool(cases),
-        circuits=chosen.circuits,
-        relations=tuple(describe(c, [axes[i - 1] for i in c]) for c in chosen.circuits),
-        distance=chosen.sol.distance,
-        nearest=at.q,
-        lost_motion=lost_motion(at, chosen.rank),
+        cases=v.cases,
+        listed=v.listed,
+        circuits=v.circuits,
+        relations=tuple(describe(c, [axes[i - 1] for i in c]) for c in v.circuits),
+        distance=v.distance,
+        nearest=v.nearest,
+        lost_motion=lost_motion(at, v.rank),
         tol=tol,
-        singular_distance=generic.distance if generic.converged else min(c.sol.distance for c in candidates),
-        case_distances=case_distances,
-        arm=arm,
+        singular_distance=v.singular_distance,
+        case_distances=v.case_distances,
+        arm=state.arm,
     )
 
 
-def _regular(state: State, tol: float, generic: Projection) -> Classification:
-    d_any = generic.distance if generic.converged else None
+def _optional(value: float) -> float | None:
+    return None if math.isnan(value) else float(value)
+
+
+def _regular(state: State, tol: float, v: Verdict) -> Classification:
     return Classification(
         q=state.q,
         rank=6,
@@ -288,10 +229,10 @@ def _regular(state: State, tol: float, generic: Projection) -> Classification:
         listed=None,  # regular: no singularity, listed or not
         circuits=(),
         relations=(),
-        distance=d_any,
-        nearest=generic.q if generic.converged else None,
+        distance=_optional(v.distance),
+        nearest=v.nearest,
         lost_motion=(),
         tol=tol,
-        singular_distance=d_any,
+        singular_distance=_optional(v.singular_distance),
         arm=state.arm,
     )

@@ -1,23 +1,27 @@
 """The nearest singular pose, and the nearest pose where given sets of joint screws are dependent.
 
-Both are projections (:func:`yumi_pin.singularities.projection.project`) of q onto a set given by
-equations on the dimensionless joint screws ``S(x)`` (:attr:`yumi_pin.State.screws`) and their
-derivatives: ``J(x)^T W = 0`` with W orthonormal (the lost wrenches) for the singular set, and
-``S_C(x) lambda_C = 0`` with ``|lambda_C| = 1`` for each set C. Joint values in radians.
+Both are projections (:func:`yumi_pin.singularities.projection.project_rows`) of q onto a set given
+by equations on the dimensionless joint screws ``S(x)`` (:func:`yumi_pin.kinematics.stacked.stacked_screws`,
+:attr:`yumi_pin.State.screws` pose by pose) and their derivatives (the brackets,
+:func:`yumi_pin.kinematics.state.brackets`): ``J(x)^T W = 0`` with W orthonormal (the lost
+wrenches) for the singular set, and ``S_C(x) lambda_C = 0`` with ``|lambda_C| = 1`` for each set
+C. Every solve is a row of a stack: one pose is a stack of one, and the batch engine's many poses
+run the same code (:mod:`yumi_pin.singularities.engine`). Joint values in radians.
 """
 
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 import numpy as np
-import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from yumi_pin.arms import Arm
-from yumi_pin.kinematics import State, as_state
-from yumi_pin.singularities.projection import Projection, project
+from yumi_pin.arms import Arm, resolve
+from yumi_pin.kinematics import State
+from yumi_pin.kinematics.stacked import stacked_screws
+from yumi_pin.kinematics.state import arm_and_q, brackets
+from yumi_pin.singularities.projection import MAX_ITER_CAP, Projection, Projections, project_rows
 from yumi_pin.tolerances import (
     CIRCUIT_F_TOL,
     HELD_STEPS,
@@ -26,34 +30,97 @@ from yumi_pin.tolerances import (
     STALL_F_TOL,
     VANISHED_COEFFICIENT,
 )
+from yumi_pin.validation import whole
 
-__all__ = ["nearest_singular", "nearest_with_circuits"]
+__all__ = ["nearest_singular", "nearest_singular_rows", "nearest_with_circuits", "nearest_with_circuits_rows"]
 
-
-def _stepper(state: State) -> Callable[[np.ndarray], State]:
-    """States at other poses for one solve, all computed with one Data of the solve's own."""
-    data = pin.Data(state.model)
-    return lambda x: state.at(x, data)
+Sets = tuple[tuple[int, ...], ...]
 
 
-def _singular_equations(at: State, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """F(x, W) = [J^T W; upper(W^T W - I)] and its Jacobian over (x, vec W), J dimensionless."""
-    s, d = at.screws, at.screw_derivatives  # d[k, i] = d S_i / d x_k
-    n, c = s.shape[1], w.shape[1]
-    rows_f, rows_a = [], []
-    for j in range(c):
-        rows_f.append(s.T @ w[:, j])
-        block = np.zeros((n, n + 6 * c))
-        block[:, :n] = np.einsum("kia,a->ik", d, w[:, j])
-        block[:, n + 6 * j : n + 6 * (j + 1)] = s.T
-        rows_a.append(block)
-    for a, b in itertools.combinations_with_replacement(range(c), 2):
-        rows_f.append(np.array([w[:, a] @ w[:, b] - (1.0 if a == b else 0.0)]))
-        row = np.zeros((1, n + 6 * c))
-        row[0, n + 6 * a : n + 6 * (a + 1)] += w[:, b]
-        row[0, n + 6 * b : n + 6 * (b + 1)] += w[:, a]
-        rows_a.append(row)
-    return np.concatenate(rows_f), np.vstack(rows_a)
+def _singular_equations(arm: Arm, corank: int):
+    """F(x, W) = [J^T W; upper(W^T W - I)] and its Jacobian over (x, vec W) for rows of poses, J
+    dimensionless: (x (B, n), u (B, 6 corank), rows) -> F (B, r), A (B, r, n + 6 corank)."""
+    pairs = list(itertools.combinations_with_replacement(range(corank), 2))
+
+    def equations(x: np.ndarray, u: np.ndarray, _: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        b, n = x.shape
+        s = stacked_screws(x, arm=arm)
+        d, w = brackets(s), u.reshape(b, corank, 6)  # d[:, k, i] = d S_i / d x_k
+        a = np.zeros((b, n * corank + len(pairs), n + 6 * corank))
+        f = [np.einsum("bai,bja->bji", s, w).reshape(b, n * corank)]
+        for j in range(corank):
+            a[:, n * j : n * (j + 1), :n] = np.einsum("bkia,ba->bik", d, w[:, j])
+            a[:, n * j : n * (j + 1), n + 6 * j : n + 6 * (j + 1)] = s.transpose(0, 2, 1)
+        for r, (i, j) in enumerate(pairs, start=n * corank):
+            f.append((np.einsum("ba,ba->b", w[:, i], w[:, j]) - (i == j))[:, None])
+            a[:, r, n + 6 * i : n + 6 * (i + 1)] += w[:, j]
+            a[:, r, n + 6 * j : n + 6 * (j + 1)] += w[:, i]
+        return np.concatenate(f, axis=1), a
+
+    return equations
+
+
+def _circuit_equations(arm: Arm, joints: np.ndarray, used: np.ndarray):
+    """For each set C of row i (``joints[i]``, (P, K) 0-based, padded where ``used`` is False):
+    ``S_C(x) lam_C = 0`` and ``|lam_C|^2 = 1``; the unknowns are P blocks of K coefficients (the
+    padding stays 0). (x, u, rows) -> F (B, 7 P), A (B, 7 P, n + P K)."""
+    p_count, k_count = joints.shape[1:]
+
+    def equations(x: np.ndarray, u: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        b, n = x.shape
+        s = stacked_screws(x, arm=arm)
+        d, lam = brackets(s), u.reshape(b, p_count, k_count)
+        pick = (np.arange(b)[:, None, None], joints[rows])
+        sel = s.transpose(0, 2, 1)[pick] * used[rows][..., None]  # (b, P, K, 6)
+        dsel = d.transpose(0, 2, 1, 3)[pick]  # (b, P, K, n, 6)
+        f = np.concatenate(
+            [np.einsum("bpk,bpka->bpa", lam, sel), np.einsum("bpk,bpk->bp", lam, lam)[..., None] - 1.0],
+            axis=2,
+        )
+        a = np.zeros((b, p_count, 7, n + p_count * k_count))
+        a[:, :, :6, :n] = np.einsum("bpj,bpjka->bpak", lam, dsel)
+        for p in range(p_count):
+            cols = slice(n + p * k_count, n + (p + 1) * k_count)
+            a[:, p, :6, cols] = sel[:, p].transpose(0, 2, 1)
+            a[:, p, 6, cols] = 2 * lam[:, p]
+        return f.reshape(b, 7 * p_count), a.reshape(b, 7 * p_count, -1)
+
+    return equations
+
+
+def _corank(corank: object) -> int:
+    if isinstance(corank, bool) or corank not in (1, 2):
+        raise ValueError(f"corank must be 1 or 2, got {corank!r}")
+    return int(corank)
+
+
+def nearest_singular_rows(
+    q: ArrayLike,
+    corank: int = 1,
+    max_iter: int = 200,
+    *,
+    arm: Arm | None = None,
+    start: ArrayLike | None = None,
+) -> Projections:
+    """:func:`nearest_singular` of every row of ``q`` ((B, n), rad) at once: one solve a row, each
+    the same as for that pose alone. ``start`` (B, n): where each solve starts (default q; the
+    distance is still measured from q)."""
+    arm = resolve(arm)
+    corank, max_iter = _corank(corank), whole(max_iter, "max_iter", 1, MAX_ITER_CAP)
+    q = np.array(q, dtype=float).reshape(-1, arm.nq)
+    x0 = q if start is None else np.array(start, dtype=float).reshape(q.shape)
+    if not len(q):
+        return project_rows(_singular_equations(arm, corank), q, np.zeros((0, 6 * corank)))
+    w0 = np.linalg.svd(stacked_screws(x0, arm=arm).transpose(0, 2, 1))[2][:, 6 - corank :]
+    return project_rows(
+        _singular_equations(arm, corank),
+        q,
+        w0.reshape(len(q), 6 * corank),
+        f_tol=SINGULAR_F_TOL,
+        stall_f_tol=STALL_F_TOL,
+        max_iter=max_iter,
+        start=None if start is None else x0,
+    )
 
 
 def nearest_singular(
@@ -62,53 +129,63 @@ def nearest_singular(
     """The nearest pose (locally, joint-space norm) to ``q`` where J has rank ``6 - corank`` or less.
 
     Solves ``J(x)^T W = 0`` with ``W`` 6 x corank orthonormal (the lost wrenches), minimising
-    ``|x - q|`` (:func:`yumi_pin.singularities.projection.project`). The first and last joints do
-    not move (they do not change the axes' relative geometry). Where strata of the singular set
-    meet (the seed's rank-4 combinations) the lost wrench is not unique and the solve creeps; it is
-    then accepted on its residual (``Projection.stalled``; :data:`yumi_pin.tolerances.STALL_F_TOL`).
+    ``|x - q|`` (:func:`yumi_pin.singularities.projection.project`), starting from the left singular
+    vectors of the smallest singular values. The first and last joints do not move (they do not
+    change the axes' relative geometry). Where strata of the singular set meet (the seed's rank-4
+    combinations) the lost wrench is not unique and the solve creeps; it is then accepted on its
+    residual (``Projection.stalled``; :data:`yumi_pin.tolerances.STALL_F_TOL`). A local answer:
+    :func:`yumi_pin.classify` starts it from several poses for the nearest one found.
     """
-    state = as_state(q, arm)
-    if isinstance(corank, bool) or corank not in (1, 2):
-        raise ValueError(f"corank must be 1 or 2, got {corank!r}")
-    corank = int(corank)
-    _, _, vt_u = np.linalg.svd(state.screws.T)
-    w0 = vt_u[-corank:]  # left singular vectors of the smallest singular values, one per row
-    at = _stepper(state)
+    arm, q = arm_and_q(q, arm)
+    return nearest_singular_rows(q[None], corank, max_iter, arm=arm).row(0)
 
-    def equations(x: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return _singular_equations(at(x), u.reshape(corank, 6).T)
 
-    return project(
-        state.q,
-        equations,
-        w0.ravel(),
-        f_tol=SINGULAR_F_TOL,
-        stall_f_tol=STALL_F_TOL,
-        max_iter=max_iter,
-        arm=state.arm,
+def _degenerate(u: np.ndarray, used: np.ndarray, p_count: int, k_count: int) -> np.ndarray:
+    size = np.where(used, np.abs(u.reshape(len(u), p_count, k_count)), np.inf)
+    return np.any(size.min(axis=2) < VANISHED_COEFFICIENT, axis=1)
+
+
+def nearest_with_circuits_rows(
+    q: ArrayLike, sets: Sequence[Sets], max_iter: int = 200, *, arm: Arm | None = None
+) -> Projections:
+    """:func:`nearest_with_circuits` of ``q[i]`` ((B, n), rad) with ``sets[i]``, every row with the
+    same number of sets, all at once (each row the same as alone)."""
+    arm = resolve(arm)
+    q = np.array(q, dtype=float).reshape(-1, arm.nq)
+    sets = [tuple(tuple(c) for c in ss) for ss in sets]
+    b, p_count = len(q), len(sets[0])
+    k_count = max(len(c) for ss in sets for c in ss)
+    joints, used = np.zeros((b, p_count, k_count), dtype=int), np.zeros((b, p_count, k_count), dtype=bool)
+    lams = np.zeros((b, p_count, k_count))
+    s = stacked_screws(q, arm=arm)
+    for p in range(p_count):
+        for c in {ss[p] for ss in sets}:
+            rows = np.array([i for i, ss in enumerate(sets) if ss[p] == c])
+            joints[rows, p, : len(c)], used[rows, p, : len(c)] = np.array(c) - 1, True
+            lams[rows, p, : len(c)] = np.linalg.svd(s[rows][:, :, np.array(c) - 1])[2][:, -1]
+    lams = lams.reshape(b, -1)
+    eqs = _circuit_equations(arm, joints, used)
+    sol = project_rows(eqs, q, lams, f_tol=CIRCUIT_F_TOL, max_iter=max_iter)
+    redo = np.flatnonzero(~sol.converged | _degenerate(sol.extra, used, p_count, k_count))
+    if not redo.size:
+        return sol
+    # landed where a smaller set inside one of them is dependent (a coefficient vanished): again,
+    # with the first steps holding the coefficients near their start
+    held = project_rows(
+        eqs, q[redo], lams[redo], redo, f_tol=CIRCUIT_F_TOL, max_iter=HELD_STEPS, extra_weight=HELD_WEIGHT
     )
-
-
-def _circuit_equations(at: State, sets: Sequence[tuple[int, ...]], lams: list[np.ndarray]):
-    """For each set C: S_C(x) lam_C = 0 and |lam_C|^2 = 1; the values and the Jacobian over (x, lams)."""
-    s, d = at.screws, at.screw_derivatives
-    nq = s.shape[1]
-    n = nq + sum(len(c) for c in sets)
-    rows_f, rows_a = [], []
-    offset = nq
-    for c, lam in zip(sets, lams, strict=True):
-        idx = [i - 1 for i in c]
-        rows_f.append(s[:, idx] @ lam)
-        block = np.zeros((6, n))
-        block[:, :nq] = np.einsum("j,kja->ak", lam, d[:, idx, :])
-        block[:, offset : offset + len(c)] = s[:, idx]
-        rows_a.append(block)
-        rows_f.append(np.array([lam @ lam - 1.0]))
-        row = np.zeros((1, n))
-        row[0, offset : offset + len(c)] = 2 * lam
-        rows_a.append(row)
-        offset += len(c)
-    return np.concatenate(rows_f), np.vstack(rows_a)
+    again = project_rows(eqs, q[redo], held.extra, redo, f_tol=CIRCUIT_F_TOL, max_iter=max_iter, start=held.q)
+    better = redo[again.converged & ~_degenerate(again.extra, used[redo], p_count, k_count)]
+    if not better.size:
+        return sol
+    pick = np.zeros(b, dtype=int) - 1
+    pick[redo] = np.arange(redo.size)
+    fields = {}
+    for name in ("q", "start", "extra", "converged", "residual", "iterations", "stalled"):
+        merged = np.array(getattr(sol, name))
+        merged[better] = getattr(again, name)[pick[better]]
+        fields[name] = merged
+    return Projections(**fields)
 
 
 def nearest_with_circuits(
@@ -123,28 +200,6 @@ def nearest_with_circuits(
     coefficients near their start (:func:`yumi_pin.singularities.projection.project`'s
     ``extra_weight``), which holds it on the branch where every screw of the set takes part.
     """
-    state = as_state(q, arm)
-    sets = [tuple(c) for c in sets]
-    s = state.screws
-    lams = np.concatenate([np.linalg.svd(s[:, [i - 1 for i in c]])[2][-1] for c in sets])
-    splits = np.cumsum([len(c) for c in sets])[:-1]
-    at = _stepper(state)
-
-    def equations(x: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return _circuit_equations(at(x), sets, np.split(u, splits))
-
-    def solve(**options) -> Projection:
-        return project(state.q, equations, f_tol=CIRCUIT_F_TOL, arm=state.arm, **options)
-
-    sol = solve(extra=lams, max_iter=max_iter)
-    if sol.converged and not _degenerate(sol.extra, splits):
-        return sol
-    held = solve(extra=lams, max_iter=HELD_STEPS, extra_weight=HELD_WEIGHT)
-    again = solve(extra=held.extra, max_iter=max_iter, start=held.q)
-    if again.converged and not _degenerate(again.extra, splits):
-        return again
-    return sol
-
-
-def _degenerate(extra: np.ndarray, splits: np.ndarray) -> bool:
-    return any(np.min(np.abs(lam)) < VANISHED_COEFFICIENT for lam in np.split(extra, splits))
+    arm, q = arm_and_q(q, arm)
+    max_iter = whole(max_iter, "max_iter", 1, MAX_ITER_CAP)
+    return nearest_with_circuits_rows(q[None], [tuple(tuple(c) for c in sets)], max_iter, arm=arm).row(0)

@@ -1,4 +1,5 @@
-"""The vectorised batch path gives classify's verdicts, pose by pose (yumi_pin.batch.vectorised)."""
+"""The classification engine gives each row of a stack the verdict of that pose alone
+(yumi_pin.singularities.engine)."""
 
 from __future__ import annotations
 
@@ -8,12 +9,18 @@ import numpy as np
 import pytest
 
 from yumi_pin import YUMI, Arm
-from yumi_pin.batch.vectorised import verdicts
-from yumi_pin.batch.verdicts import Verdict, reference_verdicts
 from yumi_pin.seed import UNLISTED_SINGULAR_DEG, paper_examples
+from yumi_pin.singularities.engine import Verdict, verdicts
 from yumi_pin.tolerances import TOL
 
 EXAMPLES = paper_examples()
+
+
+def reference_verdicts(q, tol, arm=None):
+    """Each pose alone: a stack of one at a time, as classify runs it."""
+    return [verdicts(row[None], tol, arm)[0] for row in np.asarray(q, dtype=float)]
+
+
 RANK_4_DEG = [  # tests/singularities/test_classify.py: A1a+A1b, A1b+A4a, A1b+A3a
     (30, 0, 30, -90, 30, 0, 30),
     (30, 0, 110.57, -107.81, 69.27, 0, 30),
