@@ -30,9 +30,9 @@ import pinocchio as pin
 import yumi_pin
 from yumi_pin import YUMI
 from yumi_pin.batch import check_path, classify_batch, screen
-from yumi_pin.batch.kernels import have_numba
 from yumi_pin.kinematics import arm_model
 from yumi_pin.seed import UNLISTED_SINGULAR_DEG, paper_examples
+from yumi_pin.singularities.kernels import have_numba
 
 RESULTS = Path(__file__).parent / "results" / "batch.json"
 QUICK = "--quick" in sys.argv

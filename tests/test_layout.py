@@ -98,7 +98,8 @@ def test_the_analysis_reads_arm_data_only_through_an_arm(path):
             and isinstance(node.value, ast.Name)
             and node.value.id in ("q", "x")
         ):
-            assert not isinstance(node.slice, ast.Constant), f"{where}: {ast.unparse(node)}"
+            literal = isinstance(node.slice, ast.Constant) and isinstance(node.slice.value, int)
+            assert not literal, f"{where}: {ast.unparse(node)}"  # q[None] (a new axis) is no joint
 
 
 def test_yumi_data_lives_in_one_place():

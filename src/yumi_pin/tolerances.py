@@ -52,6 +52,7 @@ __all__ = [
     "STALL_F_TOL",
     "STALL_STEPS",
     "STUCK_REASON_TOL",
+    "SVD_ALLOWANCE",
     "TOL",
     "TOL_DEG",
     "TRANSVERSAL_RTOL",
@@ -259,3 +260,6 @@ IK_FAMILY_TOL: float = 1e-9
 #: (backward error a few n u |G|, u = 1.1e-16, n = 6). Added to the squared threshold, so that
 #: rounding never clears a pose the exact arithmetic would flag.
 ROUNDING_ALLOWANCE: float = 1e-13
+#: Screening's second test: the SVD of the screws is backward stable (the exact SVD of a matrix
+#: within a few n u |S| of S); this, relative to |S|_F, is added to both of its perturbation bounds.
+SVD_ALLOWANCE: float = 1e-13

@@ -33,7 +33,8 @@ def batch(mixed) -> BatchClassification:
 
 def test_equal_to_classify_on_every_flagged_pose(mixed, batch):
     idx = np.flatnonzero(batch.flagged)
-    assert idx.size >= 51  # every example, variant and special pose, and some random ones
+    # nearly every example, variant and special pose (a regular one may be cleared), and a random one
+    assert idx.size >= 48 and np.any(idx >= 51)
     expected = analyse(mixed[idx], TOL, method="reference")
     for i, v in zip(idx, expected, strict=True):
         assert batch.rank[i] == v.rank and batch.singular[i] == v.singular, i

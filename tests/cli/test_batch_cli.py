@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 import yumi_pin as y
 from conftest import option_lists, run_main, warnings_only
-from yumi_pin.cli import main, poses
+from yumi_pin.cli import batch, main, poses
 from yumi_pin.seed import paper_example, paper_examples
 
 
@@ -99,11 +99,15 @@ def test_streamed_in_chunks_with_the_same_result(capsys, poses_csv, monkeypatch,
     code, whole, _ = run(capsys, "classify", "--file", str(path), "--format", "jsonl")
     monkeypatch.setattr(poses, "CHUNK_ROWS", 7)
     monkeypatch.setattr(poses.iter_pose_chunks, "__defaults__", (y.YUMI, 7, False))
+    monkeypatch.setattr(batch.checked_pose_chunks, "__defaults__", (y.YUMI, 7, False))
     code, chunked, _ = run(capsys, "classify", "--file", str(path), "--format", "jsonl")
     assert code == 0
     assert_same_records(
         [json.loads(x) for x in chunked.splitlines()], [json.loads(x) for x in whole.splitlines()]
     )
+    monkeypatch.setattr(batch, "KEPT_ROWS", 10)  # too long to keep from the checking pass: read again
+    code, again, _ = run(capsys, "classify", "--file", str(path), "--format", "jsonl")
+    assert code == 0 and again == chunked
     npy = tmp_path / "poses.npy"
     np.save(npy, np.radians(q))
     code, out, _ = run(capsys, "classify", "--file", str(npy), "--rad", "--format", "jsonl")
@@ -113,7 +117,7 @@ def test_streamed_in_chunks_with_the_same_result(capsys, poses_csv, monkeypatch,
     assert json.loads(out.splitlines()[3])["pose"] == "row 3"
 
 
-def test_a_bad_row_names_the_row_and_keeps_what_was_written(capsys, tmp_path, monkeypatch):
+def test_a_bad_row_is_named_before_anything_is_classified_or_written(capsys, tmp_path, monkeypatch):
     monkeypatch.setattr(poses.iter_pose_chunks, "__defaults__", (y.YUMI, 3, False))  # chunks of 3 rows
     good = [",".join(map(str, e.q_deg)) for e in paper_examples()[:5]]
     path = tmp_path / "bad.csv"
@@ -122,15 +126,14 @@ def test_a_bad_row_names_the_row_and_keeps_what_was_written(capsys, tmp_path, mo
     code, out, err = run(capsys, "classify", "--file", str(path), "--json", "--output", str(target))
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and "line 7: q6: 'oops' is not a number" in err and "Traceback" not in err
-    written = json.loads(target.read_text())  # the array is closed: still valid JSON
-    assert [r["pose"] for r in written] == [f"line {n}" for n in range(2, 7)]
+    assert not target.exists()  # the whole file is checked first: no output file is started
     npy = tmp_path / "bad.npy"
     q = np.radians([e.q_deg for e in paper_examples()[:5]])
     q[4, 2] = np.nan
     np.save(npy, q)
     code, out, err = run(capsys, "classify", "--file", str(npy), "--rad", "--format", "jsonl")
     assert code == 2 and "row 4: a pose must be 7 finite numbers, got q3=nan" in err
-    assert len(out.splitlines()) == 4
+    assert out == ""
 
 
 @pytest.mark.parametrize(

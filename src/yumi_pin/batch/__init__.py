@@ -1,7 +1,7 @@
 """The batch engine: many poses at once (the seed's analysis at millions of poses a second).
 
 - :func:`screen`: which poses could be singular within a tolerance, never missing one that
-  :func:`yumi_pin.classify` calls singular (the bound: :mod:`yumi_pin.batch.bounds`); compiled
+  :func:`yumi_pin.classify` calls singular (the bound: :mod:`yumi_pin.singularities.bounds`); compiled
   with numba when installed (the ``fast`` extra), numpy otherwise, the same decisions;
 - :func:`clearance`: a certified lower bound of the distance to any singular pose, per pose;
 - :func:`classify_batch`: column arrays (:class:`BatchClassification`) equal to ``classify`` pose
@@ -16,11 +16,11 @@ Batched kinematics (``fk``, ``jacobian``, ``joint_axes``, ``arm_angle``, ``confi
 
 from __future__ import annotations
 
-from yumi_pin.batch.bounds import ScreenBound, screen_bound
 from yumi_pin.batch.classification import BatchClassification, analyse, classify_batch
 from yumi_pin.batch.paths import PathReport, Segment, check_path
-from yumi_pin.batch.screening import clearance, screen
+from yumi_pin.singularities.bounds import ScreenBound, screen_bound
 from yumi_pin.singularities.engine import Verdict
+from yumi_pin.singularities.screening import clearance, screen
 
 __all__ = [
     "BatchClassification",

@@ -2,7 +2,7 @@
 
 :func:`classify_batch` returns column arrays (:class:`BatchClassification`) equal, pose by pose, to
 :func:`yumi_pin.classify` in rank, singular, cases and listed, and in distances for every flagged
-pose. Poses that screening clears are regular by the bound of :mod:`yumi_pin.batch.bounds`; for
+pose. Poses that screening clears are regular by the bound of :mod:`yumi_pin.singularities.bounds`; for
 them the columns say so (rank 6, not singular) without solving for the nearest singular pose
 (``distance`` NaN), and ``clearance`` gives a certified lower bound of that distance.
 
@@ -22,10 +22,10 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.batch.screening import clearance, pose_stack, screen
 from yumi_pin.immutable import read_only
 from yumi_pin.singularities.classification import tolerance
 from yumi_pin.singularities.engine import Verdict, verdicts
+from yumi_pin.singularities.screening import clearance, pose_stack, screen
 from yumi_pin.validation import callback
 
 __all__ = ["ANALYSIS_CHUNK", "BatchClassification", "analyse", "circuit_slots", "classify_batch"]
@@ -313,7 +313,9 @@ def classify_batch(
     stack, _ = pose_stack(q, arm)
     n = len(stack)
     flagged = screen(stack, tol=t, arm=arm, engine=engine, chunk=chunk) if n else np.zeros(0, bool)
-    clear = clearance(stack, arm=arm, engine=engine, chunk=chunk) if n else np.zeros(0)
+    # the second test's root where the first's is below the tolerance: what screening cleared has a
+    # clearance above the tolerance
+    clear = clearance(stack, arm=arm, engine=engine, chunk=chunk, refine_below=t + 1e-6) if n else np.zeros(0)
     idx = np.flatnonzero(flagged)
     if progress is not None:
         progress(n - idx.size)

@@ -18,19 +18,21 @@ import numpy as np
 
 from yumi_pin.arms import YUMI, Arm
 from yumi_pin.batch import classify_batch
-from yumi_pin.batch.screening import ENGINES, engine_of
 from yumi_pin.cli.args import UsageError, non_negative, whole_number
 from yumi_pin.cli.batch_output import make_writer
 from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.cli.json_output import dumps
 from yumi_pin.cli.limits import add_strict_limits, check_stack_limits, describe_outside, warn
-from yumi_pin.cli.poses import checked_pose_chunks, count_poses, iter_pose_chunks
+from yumi_pin.cli.poses import CHUNK_ROWS, PoseChunk, count_poses, iter_pose_chunks
 from yumi_pin.files import output_file
+from yumi_pin.singularities.screening import ENGINES, engine_of
 
 __all__ = [
+    "KEPT_ROWS",
     "add_batch_options",
     "add_commands",
     "check_path_command",
+    "checked_pose_chunks",
     "classify_file",
     "open_output",
     "progress_bar",
@@ -90,6 +92,37 @@ def open_output(path: str | None) -> Iterator[TextIO]:
         raise UsageError(f"{target}: cannot write ({exc.strerror or exc})") from None
     with handle:
         yield handle
+
+
+#: :func:`checked_pose_chunks` keeps a file of at most this many rows from its checking pass (about
+#: 60 MB); a longer one is read again, so memory stays flat.
+KEPT_ROWS: int = 1_000_000
+
+
+def checked_pose_chunks(
+    path_text: str,
+    radians: bool,
+    arm: Arm = YUMI,
+    rows: int = CHUNK_ROWS,
+    time_column: bool = False,
+    *,
+    abb: bool = False,
+) -> list[PoseChunk] | Iterator[PoseChunk]:
+    """:func:`iter_pose_chunks`, with the whole file read and checked first: a bad line anywhere is
+    refused (:class:`UsageError`) before any work starts, within a second or two for 100,000 rows.
+    The chunks of a file of at most :data:`KEPT_ROWS` rows are kept from that pass; a longer file
+    is read again, a chunk at a time."""
+    kept: list[PoseChunk] | None = []
+    count = 0
+    for chunk in iter_pose_chunks(path_text, radians, arm, rows, time_column, abb=abb):
+        count += len(chunk.q)
+        if kept is not None and count <= KEPT_ROWS:
+            kept.append(chunk)
+        else:
+            kept = None
+    if kept is not None:
+        return kept
+    return iter_pose_chunks(path_text, radians, arm, rows, time_column, abb=abb)
 
 
 def _engine(name: str) -> str:

@@ -91,34 +91,47 @@ class _Csv(_Writer):
         )
 
     def write(self, labels: list[str], r: BatchClassification) -> None:
-        def num(x: float) -> str:
-            return "" if math.isnan(x) else repr(math.degrees(x))
-
         shown = self.order.shown if self.order is not None else np.asarray
-        rows = []
-        for i, label in enumerate(labels):
-            circuits = " ".join("{" + ",".join(map(str, c)) + "}" for c in r.circuit_sets(i))
-            # empty where there is no claim: a regular pose, or an arm without a case catalogue
-            listed = ("true" if r.listed[i] else "false") if r.has_catalogue and r.singular[i] else ""
-            rows.append(
-                [
-                    label,
-                    *map(repr, np.degrees(shown(r.q[i])).tolist()),
-                    str(bool(r.within_limits[i])).lower(),
-                    str(bool(r.flagged[i])).lower(),
-                    str(bool(r.singular[i])).lower(),
-                    int(r.rank[i]),
-                    " ".join(r.case_labels(i)),
-                    listed,
-                    circuits,
-                    num(r.distance[i]),
-                    num(r.singular_distance[i]),
-                    num(r.clearance[i]),
-                    *[num(v) for v in shown(r.nearest[i])],
-                ]
-            )
-        self.csv.writerows(rows)
+        flag = {True: "true", False: "false"}
+        # column by column: each distinct case set and circuit set is spelled once
+        cases = _spelled(r.cases[:, None], lambda i: " ".join(r.case_labels(i)))
+        circuits = _spelled(
+            r.circuits, lambda i: " ".join("{" + ",".join(map(str, c)) + "}" for c in r.circuit_sets(i))
+        )
+        # listed: empty where there is no claim (a regular pose, or an arm without a case catalogue)
+        claim = r.singular & r.has_catalogue
+        listed = [flag[x] if c else "" for x, c in zip(r.listed.tolist(), claim.tolist(), strict=True)]
+        columns = [
+            labels,
+            *_degrees(shown(r.q).T),
+            [flag[x] for x in r.within_limits.tolist()],
+            [flag[x] for x in r.flagged.tolist()],
+            [flag[x] for x in r.singular.tolist()],
+            r.rank.tolist(),
+            cases,
+            listed,
+            circuits,
+            *_degrees(np.stack([r.distance, r.singular_distance, r.clearance])),
+            *_degrees(shown(r.nearest).T),
+        ]
+        self.csv.writerows(zip(*columns, strict=True))
         self.out.flush()
+
+
+def _degrees(rows: np.ndarray) -> list[list[str]]:
+    """Each row of radians as text in degrees (``repr``: the shortest that reads back the same), ""
+    for NaN."""
+    return [["" if v != v else repr(v) for v in np.degrees(row).tolist()] for row in rows]
+
+
+def _spelled(rows: np.ndarray, spell) -> list[str]:
+    """``spell(i)`` for each row of ``rows`` (i: the first row with the same values), computed once
+    per distinct row."""
+    if rows.shape[1] == 0:
+        return [spell(0)] * len(rows) if len(rows) else []
+    _, first, inverse = np.unique(rows, axis=0, return_index=True, return_inverse=True)
+    text = [spell(int(i)) for i in first]
+    return [text[k] for k in inverse.ravel().tolist()]
 
 
 class _Json(_Writer):

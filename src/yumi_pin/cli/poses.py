@@ -9,8 +9,9 @@ radians.
 
 Files are read a chunk at a time, so memory stays flat on a file of ten million rows (a ``.npy`` is
 memory-mapped). A bad row ends the reading with a :class:`UsageError` naming the file and the line
-(``.csv``, 1-based) or row (``.npy``, 0-based), after the rows before it have been handed out, so
-their results are not lost.
+(``.csv``, 1-based) or row (``.npy``, 0-based), after the rows before it have been handed out
+(``classify --file`` reads the whole file once first, :func:`yumi_pin.cli.batch.checked_pose_chunks`,
+so a bad line is refused before any work).
 
 Any file is refused in one line, never a traceback: the path by :func:`yumi_pin.files.input_file`
 (missing, a folder, /dev/null ...); a ``.npy``'s header by :func:`yumi_pin.files.npy_header`,
@@ -39,19 +40,14 @@ from yumi_pin.kinematics.joints import abb_axis_names
 
 __all__ = [
     "CHUNK_ROWS",
-    "KEPT_ROWS",
     "MAX_LINE",
     "PoseChunk",
-    "checked_pose_chunks",
     "count_poses",
     "iter_pose_chunks",
 ]
 
 #: Rows read (and classified, and written) at a time.
 CHUNK_ROWS: int = 50_000
-#: :func:`checked_pose_chunks` keeps a file of at most this many rows from its checking pass (about
-#: 60 MB); a longer one is read again, so memory stays flat.
-KEPT_ROWS: int = 1_000_000
 #: The longest line of a CSV pose file (characters, without its end); a pose takes a few hundred.
 MAX_LINE: int = 1 << 20
 #: What a .npy of each dtype kind holds, when it is not real numbers.
@@ -358,32 +354,6 @@ def iter_pose_chunks(
         yield from _npy_chunks(path, radians, arm, rows, abb, time_column)
     else:
         yield from _csv_chunks(path, radians, arm, rows, time_column, abb)
-
-
-def checked_pose_chunks(
-    path_text: str,
-    radians: bool,
-    arm: Arm = YUMI,
-    rows: int = CHUNK_ROWS,
-    time_column: bool = False,
-    *,
-    abb: bool = False,
-) -> list[PoseChunk] | Iterator[PoseChunk]:
-    """:func:`iter_pose_chunks`, with the whole file read and checked first: a bad line anywhere is
-    refused (:class:`UsageError`) before any work starts, within a second or two for 100,000 rows.
-    The chunks of a file of at most :data:`KEPT_ROWS` rows are kept from that pass; a longer file
-    is read again, a chunk at a time."""
-    kept: list[PoseChunk] | None = []
-    count = 0
-    for chunk in iter_pose_chunks(path_text, radians, arm, rows, time_column, abb=abb):
-        count += len(chunk.q)
-        if kept is not None and count <= KEPT_ROWS:
-            kept.append(chunk)
-        else:
-            kept = None
-    if kept is not None:
-        return kept
-    return iter_pose_chunks(path_text, radians, arm, rows, time_column, abb=abb)
 
 
 def _checked(path_text: str) -> Path:

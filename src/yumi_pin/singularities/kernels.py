@@ -1,4 +1,4 @@
-"""The screening kernels: the measure and the Lipschitz factor of :mod:`yumi_pin.batch.bounds`, per pose.
+"""The screening kernels: the measure and the Lipschitz factor of :mod:`yumi_pin.singularities.bounds`.
 
 For each pose (radians, (N, n)), in closed form and with no Python loop over poses:
 
@@ -24,12 +24,22 @@ one (:func:`numba_flags`) that computes the same quantities in the same order po
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from yumi_pin.batch.bounds import ScreenBound
-from yumi_pin.tolerances import DISTANCE_FLOOR, ROUNDING_ALLOWANCE
+from yumi_pin.singularities.bounds import ScreenBound
+from yumi_pin.tolerances import DISTANCE_FLOOR, ROUNDING_ALLOWANCE, SVD_ALLOWANCE
 
-__all__ = ["have_numba", "numba_flags", "numpy_flags", "numpy_measures"]
+__all__ = [
+    "have_numba",
+    "numba_flags",
+    "numba_measures",
+    "numpy_flags",
+    "numpy_measures",
+    "numpy_refine",
+    "numpy_refined_clearance",
+]
 
 
 def _screws(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, np.ndarray]:
@@ -125,6 +135,75 @@ def numpy_measures(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, np.ndarra
     return _exact(inv, ok, c)
 
 
+def _bracket(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The Lie bracket of twists a, b (..., 6) ``[angular; linear]``."""
+    wa, va, wb, vb = a[..., :3], a[..., 3:], b[..., :3], b[..., 3:]
+    return np.concatenate([np.cross(wa, wb), np.cross(wa, vb) + np.cross(va, wb)], axis=-1)
+
+
+def _refine_parts(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, ...]:
+    """What the second test (:mod:`yumi_pin.singularities.bounds`, item 5) reads at the poses q (K, n):
+    sigma_5, sigma_6, ``|P B|_F``, ``L_ub``, ``M_q`` and the SVD allowance, (K,) each."""
+    w, v = _screws(q, b)
+    s = np.concatenate([w, v], axis=2)  # (K, n, 6): S~ with one screw a row
+    u, sv, vt = np.linalg.svd(s)
+    n = s.shape[1]
+    br = _brackets(w, v)  # (K, m, n, 6): dS~/dq_k for the moving joints k
+    flat = br.reshape(len(q), br.shape[1], -1)
+    c = np.einsum("nka,nla->nkl", flat, flat)
+    c2 = c @ c
+    c4 = c2 @ c2
+    lip = np.sum(c4 * c4, axis=(1, 2)) ** (1.0 / 16.0)  # L_ub
+    pb = np.einsum("nip,nkia,na->npk", u[:, :, 5:], br, vt[:, 5])  # P B, (K, n - 5, m)
+    rate = np.sqrt(np.sum(pb * pb, axis=(1, 2)))  # |P B|_F >= |P B|_2
+    second = np.zeros(len(q))  # M_q^2: the nested brackets, each ordered pair (a, b) of moving joints
+    for a in range(1, n - 1):
+        for bb in range(a, n - 1):
+            nested = _bracket(s[:, a, None], br[:, bb - 1, bb + 1 :])
+            second += (1 if a == bb else 2) * np.sum(nested * nested, axis=(1, 2))
+    slack = SVD_ALLOWANCE * np.sqrt(np.sum(s * s, axis=(1, 2)))
+    return sv[:, 4], sv[:, 5], rate, lip, np.sqrt(second), slack
+
+
+def _refine_clears(parts: tuple[np.ndarray, ...], b: ScreenBound, t: np.ndarray | float) -> np.ndarray:
+    """Whether the second test proves no rank-deficient pose within ``t`` (rad) of each pose."""
+    s5, s6, rate, lip, mq, slack = parts
+    rem = 0.5 * t * t * mq + t**3 * b.m3 / 6.0
+    e1 = (t * rate + rem) * (1 + 1e-12) + slack  # the factor: the rounding of the bounds themselves
+    e2 = (t * lip + rem) * (1 + 1e-12) + slack
+    c0 = (b.eps + e2) / s5
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return (c0 < 1) & ((s6 - e1) * np.sqrt(np.maximum(1 - c0 * c0, 0.0)) - e2 * c0 > b.eps)
+
+
+def numpy_refine(q: np.ndarray, b: ScreenBound, tol: float) -> np.ndarray:
+    """The second test of :mod:`yumi_pin.singularities.bounds` (item 5) for the poses of ``q`` ((K, n), rad):
+    (K,) bool, True where a rank-deficient pose could still lie within ``tol`` (rad)."""
+    if not len(q):
+        return np.zeros(0, dtype=bool)
+    return ~_refine_clears(_refine_parts(q, b), b, tol + DISTANCE_FLOOR)
+
+
+def numpy_refined_clearance(q: np.ndarray, b: ScreenBound) -> np.ndarray:
+    """The largest distance (rad) the second test certifies free of rank-deficient poses, per pose of
+    ``q`` ((K, n), rad): bisection (the test only gets harder as the distance grows), to 1e-12 rad
+    below the exact root, so it stays a lower bound."""
+    if not len(q):
+        return np.zeros(0)
+    parts = _refine_parts(q, b)
+    lo = np.zeros(len(q))
+    hi = np.full(len(q), math.pi)
+    ok = _refine_clears(parts, b, hi)
+    lo[ok] = math.pi  # clear even at pi (the escape's cap): no need to look further
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        good = _refine_clears(parts, b, mid)
+        lo, hi = np.where(good & ~ok, mid, lo), np.where(good | ok, hi, mid)
+        if np.all(hi - lo < 1e-12):
+            break
+    return lo
+
+
 def numpy_flags(q: np.ndarray, b: ScreenBound, tol: float) -> np.ndarray:
     """The screening decision of every pose of ``q`` ((N, n), rad) at ``tol`` (rad): (N,) bool."""
     inv, ok, c, trace = _parts(q, b)
@@ -137,6 +216,8 @@ def numpy_flags(q: np.ndarray, b: ScreenBound, tol: float) -> np.ndarray:
     if idx.size:
         sigma, lip = _exact(inv[idx], ok[idx], c[idx])
         flags[idx] = _flagged(sigma, lip, slack[idx], b, tol)
+    idx = np.flatnonzero(flags)
+    flags[idx] = numpy_refine(q[idx], b, tol)
     return flags
 
 
@@ -150,8 +231,8 @@ def have_numba() -> bool:
 
 
 def _compiled_run():
-    """The compiled kernel's entry point (:func:`yumi_pin.batch.compiled.run`)."""
-    from yumi_pin.batch import compiled  # numba is optional: imported only for the numba engine
+    """The compiled kernel's entry point (:func:`yumi_pin.singularities.compiled.run`)."""
+    from yumi_pin.singularities import compiled  # numba is optional: imported only for the numba engine
 
     return compiled.run
 
@@ -161,7 +242,10 @@ def numba_flags(q: np.ndarray, b: ScreenBound, tol: float) -> np.ndarray:
     q = np.ascontiguousarray(q, dtype=float)
     t = tol + DISTANCE_FLOOR
     run = _compiled_run()
-    return run(q, b.dh, b.point, b.length, b.eps, b.m2, b.lip_global, t, ROUNDING_ALLOWANCE, False)[0]
+    flags = run(q, b.dh, b.point, b.length, b.eps, b.m2, b.lip_global, t, ROUNDING_ALLOWANCE, False)[0]
+    idx = np.flatnonzero(flags)
+    flags[idx] = numpy_refine(q[idx], b, tol)
+    return flags
 
 
 def numba_measures(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, np.ndarray]:

@@ -1,5 +1,5 @@
-"""The compiled screening kernel (numba, the ``fast`` extra): :mod:`yumi_pin.batch.kernels`' measure and
-flag, pose by pose, a thread per core.
+"""The compiled screening kernel (numba, the ``fast`` extra): the measure and flag of
+:mod:`yumi_pin.singularities.kernels`, pose by pose, a thread per core.
 
 Module-level functions that take all their data as arguments, so numba's disk cache
 (``cache=True``) serves every later process: the first process compiles (about 5 s) and saves,

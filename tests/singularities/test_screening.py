@@ -8,12 +8,12 @@ import pytest
 import yumi_pin as y
 from conftest import RANK4_DEG
 from yumi_pin import YUMI, Arm
-from yumi_pin.batch import kernels
-from yumi_pin.batch.bounds import screen_bound
-from yumi_pin.batch.screening import clearance, screen
 from yumi_pin.kinematics.stacked import stacked_screws
 from yumi_pin.seed import UNLISTED_SINGULAR_DEG, paper_examples
-from yumi_pin.singularities import nearest_singular
+from yumi_pin.singularities import kernels, nearest_singular
+from yumi_pin.singularities.bounds import screen_bound
+from yumi_pin.singularities.nearest import nearest_singular_rows
+from yumi_pin.singularities.screening import clearance, screen
 from yumi_pin.tolerances import TOL
 
 
@@ -82,7 +82,7 @@ def test_what_classify_calls_singular_is_flagged(singular_poses):
 def test_random_poses_flagged_rarely_and_clearance_is_a_lower_bound(random_poses):
     q = random_poses(3000)
     flags = screen(q)
-    assert 0 < flags.mean() < 0.1  # the false-positive rate: ~5% at 0.3 deg (docs/batch.md)
+    assert flags.mean() < 0.01  # the false-positive rate: ~0.25% at 0.3 deg (docs/batch.md)
     sample = q[:150]
     c = clearance(sample)
     for qi, ci in zip(sample, c, strict=True):
@@ -176,3 +176,51 @@ def test_the_global_lipschitz_bound_holds(random_poses):
     _, _, c, _ = kernels._parts(q, screen_bound())
     per_pose = np.sqrt(np.trace(c, axis1=1, axis2=2))
     assert np.all(per_pose <= screen_bound().lip_global)
+
+
+def _projected(arm, rng, count: int) -> np.ndarray:
+    """Exactly singular poses of ``arm``: random poses projected onto its singular set."""
+    sol = nearest_singular_rows(rng.uniform(-np.pi, np.pi, (count, arm.nq)), arm=arm)
+    return np.array(sol.q[sol.converged])
+
+
+@pytest.mark.parametrize("arm", [YUMI, y.IIWA], ids=["yumi", "iiwa"])
+def test_the_second_test_never_clears_a_pose_near_a_singular_one(arm):
+    # many singular poses of each arm, each moved 0.999 tol in 24 random directions and in the
+    # directions of the joints one at a time: the second test alone, and screen as a whole, flag them all
+    rng = np.random.default_rng(21)
+    x = _projected(arm, rng, 120)
+    assert len(x) > 80
+    b = screen_bound(arm)
+    for tol_deg in (0.3, 2.0):
+        tol = math.radians(tol_deg)
+        d = rng.normal(size=(len(x), 24, arm.nq))
+        d = np.concatenate([d, np.broadcast_to(np.eye(arm.nq), (len(x), arm.nq, arm.nq))], axis=1)
+        d /= np.linalg.norm(d, axis=2, keepdims=True)
+        near = (x[:, None, :] + 0.999 * tol * d).reshape(-1, arm.nq)
+        assert np.all(kernels.numpy_refine(near, b, tol)), tol_deg
+        assert np.all(screen(near, tol=tol, arm=arm)), tol_deg
+
+
+def test_the_second_test_clears_most_of_what_the_first_flags(random_poses):
+    q = random_poses(20000)
+    b = screen_bound()
+    inv, ok, c, trace = kernels._parts(q, b)
+    sigma, lip = kernels._exact(inv, ok, c)
+    first = kernels._flagged(sigma, lip, kernels.ROUNDING_ALLOWANCE * trace, b, TOL)
+    second = screen(q, engine="numpy")
+    assert not np.any(second & ~first)  # it only clears
+    assert second.sum() < 0.1 * first.sum()  # ~5% flagged by the first, ~0.25% by both
+
+
+def test_the_refined_clearance_is_a_lower_bound_and_clears_what_screen_clears(random_poses):
+    q = random_poses(400)
+    c = clearance(q, refine_below=math.pi)  # the second test's root for every pose
+    for tol in (TOL, math.radians(1.0)):
+        cleared = ~screen(q, tol=tol)
+        assert np.all(c[cleared] > tol * (1 - 1e-9))
+    for qi, ci in zip(q[:60], c[:60], strict=True):
+        found = y.classify(qi).singular_distance
+        assert found is None or ci <= found + 1e-12
+    first = clearance(q, refine_below=0.0)
+    assert np.all(c >= first) and np.median(c / first) > 1.5

@@ -27,11 +27,27 @@ Screening certifies that no such ``x`` exists, from quantities at ``q`` alone:
    ``M = 4 sqrt(sum_i R_i^2 (sum_(k < i) R_k^2)^2)``.
 4. **The test.** With ``t = tol + DISTANCE_FLOOR``, a pose is certainly regular at that tolerance
    when ``sigma_lb(q) > eps + t L_ub(q) + t^2 M / 2``, where ``sigma_lb <= sigma`` and
-   ``L_ub >= L`` are computed in closed form (:mod:`yumi_pin.batch.kernels`). Every other pose is
+   ``L_ub >= L`` are computed in closed form (:mod:`yumi_pin.singularities.kernels`). Every other pose is
    flagged. So screening never misses a pose ``classify`` calls singular; the poses it flags
    beyond those are its false positives (the benchmark reports their rate).
 
-The same inequality read the other way gives a certified clearance: no rank-deficient pose lies
+5. **The second test** (for the poses the first flags; most are regular, since it bounds how fast
+   the whole matrix can change while only its smallest singular direction matters). With the SVD
+   ``S~(q) = sum sigma_j u_j v_j^T`` (``sigma_5 >= sigma_6``; P the projector onto u_6 and the left
+   null space of ``S~(q)``) and any unit w = alpha v_6 + w' (``|w'| = c``), ``E = S~(x) - S~(q)``:
+   ``|S~(x) w| >= |P S~(x) w| >= (sigma_6 - e_1) |alpha| - e_2 c`` and
+   ``|S~(x) w| >= |(I - P) S~(x) w| >= sigma_5 c - e_2``, with ``e_2 >= |E|_2`` (``t L_ub + r``) and
+   ``e_1 >= |P E v_6|`` (``t |P B| + r``, ``B = [dS~/dq_k v_6]_k``, the rate at which the motion moves
+   the smallest direction itself). The remainder ``r = t^2 M_q / 2 + t^3 M_3 / 6`` takes the second
+   derivatives at q (``M_q``: the Frobenius norm of the nested brackets ``[S_a, [S_b, S_i]]``, the
+   derivatives ``d^2 S~_i / dq_a dq_b``) and a global bound ``M_3`` of the third
+   (``2 sqrt(2) R_a R_b R_c R_i`` each, by the bracket bound twice more). A rank-deficient x needs a
+   unit w with ``|S~(x) w| <= eps``; none exists when ``c_0 = (eps + e_2) / sigma_5 < 1`` and
+   ``(sigma_6 - e_1) sqrt(1 - c_0^2) - e_2 c_0 > eps``. Rounding: the SVD is backward stable, so the
+   test holds for a matrix within :data:`yumi_pin.tolerances.SVD_ALLOWANCE` ``|S~|_F`` of ``S~(q)``,
+   added to both e's. It clears about four in five of the poses the first test flags.
+
+The first inequality read the other way gives a certified clearance: no rank-deficient pose lies
 nearer than the positive root ``d`` of ``eps + d L_ub + d^2 M / 2 = sigma_lb``
 (:func:`yumi_pin.batch.clearance`).
 """
@@ -60,7 +76,8 @@ class ScreenBound:
     rank-deficient pose; ``m2``: M, the second-derivative bound; ``dh``: per joint ``(theta_offset,
     d, a, cos alpha, sin alpha)``, (n, 5), what the kernels evaluate the chain from;
     ``lip_global``: a bound of the Lipschitz factor at every pose, ``sqrt(sum_(k<i) 2 R_k^2 R_i^2)``
-    over the moving joints k (from ``|[A, B]| <= sqrt(2) |A| |B|``).
+    over the moving joints k (from ``|[A, B]| <= sqrt(2) |A| |B|``); ``m3``: the third-derivative
+    bound of the second test, ``2 sqrt(2) sqrt(sum_i R_i^2 (sum_(k<i) R_k^2)^3)`` (k moving).
     """
 
     point: np.ndarray
@@ -69,6 +86,7 @@ class ScreenBound:
     m2: float
     dh: np.ndarray
     lip_global: float = math.inf
+    m3: float = math.inf
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "point", read_only(self.point))
@@ -110,7 +128,13 @@ def _screen_bound(arm: Arm) -> ScreenBound:
     total = sum((big_r[i] * sum(big_r[k] ** 2 for k in moving if k < i)) ** 2 for i in range(n))
     dh = np.array([(r.theta_offset, r.d, r.a, *exact_cos_sin(r.alpha)) for r in rows])
     lip_global = math.sqrt(sum(2 * big_r[k] ** 2 * big_r[i] ** 2 for k in moving for i in range(k + 1, n)))
-    bound = ScreenBound(
-        point=point, length=length, eps=float(eps), m2=4 * math.sqrt(total), dh=dh, lip_global=lip_global
+    third = sum(big_r[i] ** 2 * sum(big_r[k] ** 2 for k in moving if k < i) ** 3 for i in range(n))
+    return ScreenBound(
+        point=point,
+        length=length,
+        eps=float(eps),
+        m2=4 * math.sqrt(total),
+        dh=dh,
+        lip_global=lip_global,
+        m3=2 * math.sqrt(2) * math.sqrt(third),
     )
-    return bound

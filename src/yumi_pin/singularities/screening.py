@@ -1,23 +1,34 @@
 """Screening: which of many poses could be singular, at millions of poses a second, never missing one.
 
 :func:`screen` flags every pose that :func:`yumi_pin.classify` would call singular at the same
-tolerance, and few others (:mod:`yumi_pin.batch.bounds` derives why it never misses;
+tolerance, and few others (:mod:`yumi_pin.singularities.bounds` derives why it never misses;
 ``docs/batch.md`` gives the false-positive rates). :func:`clearance` gives, per pose, a distance
 within which no singular pose lies. Joint values in radians, (N, n) or a single pose (n,).
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.batch import kernels
-from yumi_pin.batch.bounds import screen_bound
 from yumi_pin.kinematics.stacked import joint_stack
+from yumi_pin.singularities import kernels
+from yumi_pin.singularities.bounds import screen_bound
 from yumi_pin.singularities.classification import tolerance
 
-__all__ = ["CHUNK", "COMPILED_MIN", "ENGINES", "clearance", "engine_of", "pose_stack", "screen"]
+__all__ = [
+    "CHUNK",
+    "COMPILED_MIN",
+    "ENGINES",
+    "REFINE_BELOW",
+    "clearance",
+    "engine_of",
+    "pose_stack",
+    "screen",
+]
 
 #: Poses per chunk: numpy's temporaries stay in cache at 1e4 (about 5 MB of them); the compiled
 #: kernel keeps no temporaries, so it takes bigger chunks (:func:`_chunk`).
@@ -28,6 +39,11 @@ ENGINES: tuple[str, ...] = ("auto", "numba", "numpy")
 #: its disk cache, about 0.5 s; the first process ever also compiles, about 6 s) costs more than the
 #: numpy kernel takes for fewer poses (about 120,000 a second).
 COMPILED_MIN: int = 20_000
+
+
+#: :func:`clearance` also solves the second screening test (:mod:`yumi_pin.singularities.bounds`, item 5)
+#: where the first certifies less than this (rad): there it certifies about ten times more.
+REFINE_BELOW: float = math.radians(1.0)
 
 
 def engine_of(engine: str, poses: int | None = None) -> str:
@@ -72,7 +88,7 @@ def screen(
 ) -> np.ndarray:
     """Which poses could be singular within ``tol``: True for every pose :func:`yumi_pin.classify`
     calls singular at that tolerance (and for a few more), False only where no rank-deficient pose
-    lies within ``tol`` (the bound of :mod:`yumi_pin.batch.bounds`).
+    lies within ``tol`` (the bound of :mod:`yumi_pin.singularities.bounds`).
 
     Args:
         q: an (N, n) stack of poses (rad), or one pose (n,).
@@ -103,14 +119,22 @@ def screen(
 
 
 def clearance(
-    q: ArrayLike, *, arm: Arm | None = None, chunk: int | None = None, engine: str = "auto"
+    q: ArrayLike,
+    *,
+    arm: Arm | None = None,
+    chunk: int | None = None,
+    engine: str = "auto",
+    refine_below: float = REFINE_BELOW,
 ) -> np.ndarray:
     """A distance (rad, joint-space norm) within which no rank-deficient pose lies, per pose.
 
-    The positive root of the screening bound (:meth:`yumi_pin.batch.bounds.ScreenBound.clearance`):
-    a certified lower bound of the distance to the nearest singular pose (``classify``'s
-    ``singular_distance`` is never smaller), cheap enough for every sample of a trajectory.
-    Returns an (N,) array, or a float for one pose.
+    The positive root of the screening bound (:meth:`yumi_pin.singularities.bounds.ScreenBound.clearance`),
+    and the larger root of the second test (:mod:`yumi_pin.singularities.bounds`, item 5) where the first
+    is below ``refine_below`` (rad; default :data:`REFINE_BELOW`, 1 deg; it costs about 25 us a
+    pose): a certified lower bound of the distance to the nearest singular pose (``classify``'s
+    ``singular_distance`` is never smaller), cheap enough for every sample of a trajectory. Where
+    ``refine_below`` is above a tolerance, a pose :func:`screen` clears at that tolerance has a
+    clearance above it. Returns an (N,) array, or a float for one pose.
     """
     arm = resolve(arm)
     if arm.nq < 6:
@@ -125,4 +149,8 @@ def clearance(
     for start in range(0, len(stack), size):
         sigma, lip = measures(stack[start : start + size], bound)
         out[start : start + size] = bound.clearance(sigma, lip)
+    near = np.flatnonzero(out < refine_below)  # the second test's root, where it can matter
+    for start in range(0, near.size, CHUNK):
+        part = near[start : start + CHUNK]
+        out[part] = np.maximum(out[part], kernels.numpy_refined_clearance(stack[part], bound))
     return float(out[0]) if single else out
