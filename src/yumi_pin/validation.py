@@ -10,6 +10,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
+from yumi_pin.tolerances import MAX_TOL, TOL
+
 __all__ = [
     "MAX_JOINT",
     "at_least",
@@ -25,6 +27,7 @@ __all__ = [
     "real_array",
     "relative",
     "rotation",
+    "tolerance",
     "whole",
 ]
 
@@ -221,3 +224,17 @@ def whole(value: object, name: str, low: int, high: int) -> int:
     if not low <= number <= high:
         raise ValueError(f"{name} must be a whole number from {low} to {high}, got {_shown(value)}")
     return number
+
+
+def tolerance(tol: float | None = None, tol_deg: float | None = None) -> float:
+    """The classification tolerance (rad) from ``tol`` (rad) or ``tol_deg`` (deg); default :data:`TOL`."""
+    if tol is not None and tol_deg is not None:
+        raise ValueError("give tol (radians) or tol_deg (degrees), not both")
+    if tol_deg is not None:
+        value = math.radians(non_negative(tol_deg, "tol_deg", "degrees"))
+    else:
+        value = TOL if tol is None else non_negative(tol, "tol", "radians")
+    if value > MAX_TOL:
+        given = f"tol_deg={tol_deg!r}" if tol_deg is not None else f"tol={tol!r}"
+        raise ValueError(f"the tolerance must be at most {MAX_TOL:.6g} rad (180 deg), got {given}")
+    return value

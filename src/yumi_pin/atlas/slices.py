@@ -1,8 +1,9 @@
 """2-D slices of joint space: two joints swept over a grid, the others fixed, each grid pose
 coloured by its distance to the singular set and the singular curves labelled by case.
 
-The distance at a grid pose is the joint-space distance (rad, all joints) to its nearest singular
-pose (:func:`yumi_pin.atlas.landings`, the projection :func:`yumi_pin.classify` starts from). Where
+The distance at a grid pose is the joint-space distance (rad, all joints) to the nearest singular
+pose the multi-start of :mod:`yumi_pin.singularities.distance` finds (the one
+:func:`yumi_pin.classify` runs: from the pose and from its sheet starts). Where
 the slice cuts the singular set, that distance falls to zero: grid poses within half a grid step
 of their landing lie on a singular curve, and each is labelled by the classification of its
 landing (:func:`yumi_pin.batch.classify_batch`): a case of the arm's catalogue, or ``unlisted``.
@@ -15,14 +16,15 @@ A (or B) are curves (the seed's Section 3: its cases add one condition to q2 = 0
 from __future__ import annotations
 
 import math
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.atlas.sampling import landings
 from yumi_pin.batch import classify_batch
 from yumi_pin.immutable import read_only
+from yumi_pin.singularities.distance import nearest_found
 
 __all__ = ["UNLISTED", "JointSlice", "default_slices", "joint_slice"]
 
@@ -66,6 +68,27 @@ class JointSlice:
         }
 
 
+#: Grid poses handed to a worker process at a time.
+_SLICE_CHUNK = 512
+
+
+def _nearest_job(job: tuple[np.ndarray, Arm]) -> np.ndarray:
+    grid, arm = job
+    x, found, d = nearest_found(grid, arm)
+    return np.column_stack([x, np.where(found, d, np.nan)])
+
+
+def _nearest(grid: np.ndarray, arm: Arm, workers: int) -> tuple[np.ndarray, np.ndarray]:
+    """The nearest singular pose found from each grid pose (N, n) and its distance (N,), NaN where none."""
+    jobs = [(grid[i : i + _SLICE_CHUNK], arm) for i in range(0, len(grid), _SLICE_CHUNK)]
+    if workers > 1 and len(jobs) > 1:
+        with ProcessPoolExecutor(workers) as pool:
+            out = np.concatenate(list(pool.map(_nearest_job, jobs)))
+    else:
+        out = np.concatenate([_nearest_job(job) for job in jobs])
+    return out[:, : arm.nq], out[:, arm.nq]
+
+
 def joint_slice(
     arm: Arm | str | None = None,
     joints: tuple[int, int] = (3, 4),
@@ -77,7 +100,7 @@ def joint_slice(
 ) -> JointSlice:
     """The slice of joint space sweeping ``joints`` (1-based) over [-pi, pi] in ``steps`` values each,
     the other joints at ``base`` (rad; default 30 deg each). See the module docstring; where the
-    projections fail (:func:`yumi_pin.atlas.landings`), the distance is NaN."""
+    multi-start finds no singular pose, the distance is NaN."""
     arm = resolve(arm)
     j1, j2 = (int(j) for j in joints)
     if not (1 <= j1 <= arm.nq and 1 <= j2 <= arm.nq) or j1 == j2:
@@ -89,9 +112,8 @@ def joint_slice(
     gx, gy = np.meshgrid(values, values)
     grid = np.tile(base, (gx.size, 1))
     grid[:, j1 - 1], grid[:, j2 - 1] = gx.ravel(), gy.ravel()
-    land = landings(grid, arm, workers=workers)
-    distance = np.linalg.norm(np.remainder(land - grid + math.pi, 2 * math.pi) - math.pi, axis=1)
-    on_curve = np.flatnonzero(distance < math.pi / (steps - 1))  # within half a grid step
+    land, distance = _nearest(grid, arm, workers)
+    on_curve = np.flatnonzero(distance < math.pi / (steps - 1))  # within half a grid step (NaN: no)
     labels: dict[str, list[np.ndarray]] = {}
     if on_curve.size:
         result = classify_batch(land[on_curve], arm=arm, workers=workers)

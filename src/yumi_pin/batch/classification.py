@@ -23,10 +23,9 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.immutable import read_only
-from yumi_pin.singularities.classification import tolerance
 from yumi_pin.singularities.engine import Verdict, verdicts
 from yumi_pin.singularities.screening import clearance, pose_stack, screen
-from yumi_pin.validation import callback
+from yumi_pin.validation import callback, tolerance
 
 __all__ = ["ANALYSIS_CHUNK", "BatchClassification", "analyse", "circuit_slots", "classify_batch"]
 

@@ -14,7 +14,7 @@ import numpy as np
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch.classification import BatchClassification, circuit_slots, classify_batch
-from yumi_pin.singularities.classification import tolerance
+from yumi_pin.validation import tolerance
 
 __all__ = ["classify_blocks", "classify_dask"]
 

@@ -24,10 +24,9 @@ from yumi_pin.batch.classification import BatchClassification, classify_batch
 from yumi_pin.immutable import read_only
 from yumi_pin.redundancy.stacked import stacked_arm_angle
 from yumi_pin.singularities import ALGORITHMIC_NAMES, algorithmic_singularities
-from yumi_pin.singularities.classification import tolerance
 from yumi_pin.singularities.config_labels import stacked_config_labels
 from yumi_pin.singularities.screening import pose_stack
-from yumi_pin.validation import non_negative, real_array
+from yumi_pin.validation import non_negative, real_array, tolerance
 
 __all__ = ["ARM_ANGLE_JUMP", "PathReport", "Segment", "check_path"]
 

@@ -70,6 +70,7 @@ def solution_report(s: IKSolution, pose: np.ndarray, conf=None, order: JointOrde
         "rotation_error_deg": math.degrees(s.rotation_error),
         "margin_deg": math.degrees(s.margin),
         "singular_distance_deg": math.degrees(s.singular_distance),
+        "clearance_deg": math.degrees(s.clearance),
         "algorithmic": [str(n) for n in s.algorithmic.names],
         "robtarget": robtarget,
         "jointtarget": jointtarget,
@@ -105,6 +106,9 @@ def print_solutions(
         return
     head = order.heading()
     print(f"config (s2, s6, sdet)   {head}" + " " * max(2, 70 - len(head)) + "margin  to singular (deg)")
+    print(
+        "(to singular: the nearest singular pose found, then in brackets the certified bound: none is closer)"
+    )
     for s in result:
         flags = [] if s.within_limits else ["outside the limits"]
         if s.algorithmic.names:
@@ -122,7 +126,7 @@ def print_solutions(
                 flags.append("in the robtarget's quadrants cf1, cf4, cf6")
         print(
             f"{s.config!s:<23} {_deg(order.shown(s.q))}  {fixed(math.degrees(s.margin), 2):>7}  "
-            f"{fixed(math.degrees(s.singular_distance), 2):>7}"
+            f"{fixed(math.degrees(s.singular_distance), 2):>7} [{fixed(math.degrees(s.clearance), 2)}]"
             + (f"   [{'; '.join(flags)}]" if flags else "")
         )
         if rapid:

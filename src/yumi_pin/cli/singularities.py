@@ -54,10 +54,8 @@ def _classification_text(result: Classification, order: JointOrder) -> list[str]
     """What ``classify`` prints for one pose: degrees, millimetres; joint values in ``order``."""
     lines = [f"{order.heading() + ':':<15} {'  '.join(fixed(v) for v in np.degrees(order.shown(result.q)))}"]
     if not result.singular:
-        far = "none found" if result.distance_deg is None else f"{fixed(result.distance_deg, 3)} deg away"
-        lines.append(
-            f"regular (rank 6): no exactly singular pose within {result.tol_deg:g} deg (nearest: {far})"
-        )
+        lines.append(f"regular (rank 6): no exactly singular pose within {result.tol_deg:g} deg")
+        lines.append(f"  {_bracket(result)}")
         return lines
     if result.arm is not None and result.arm.cases is None:
         kind = "the arm has no case catalogue (rank, circuits and lost motion below)"
@@ -86,12 +84,22 @@ def _classification_text(result: Classification, order: JointOrder) -> list[str]
     return lines
 
 
+def _bracket(result: Classification) -> str:
+    """Where the nearest singular pose lies: the nearest found, and the certified bound below it."""
+    below = f"none closer than {fixed(result.clearance_deg, 3)} deg"
+    if result.singular_distance_deg is None:
+        return f"nearest singular pose: none found by the search ({below}, certified)"
+    return f"nearest singular pose found: {fixed(result.singular_distance_deg, 3)} deg ({below}, certified)"
+
+
 def _cmd_classify(args: argparse.Namespace) -> int:
     kind = "json" if args.json else args.format
     arm = arm_of(args)
     if args.file is not None:
         if args.q:
             raise UsageError("give either joint values or --file, not both")
+        if args.thorough:
+            raise UsageError("--thorough is for one pose; --file runs the batch engine's search")
         return classify_file(args, kind or "table", arm)
     if args.output is not None or kind not in (None, "table", "json"):
         raise UsageError("--output and --format csv/jsonl are for --file; one pose prints text or --json")
@@ -99,7 +107,7 @@ def _cmd_classify(args: argparse.Namespace) -> int:
     q = parse_pose(args.q, args.rad, arm, abb=order.abb)
     check_limits(args, arm, q)
     try:
-        result = classify(q, tol_deg=args.tol_deg, arm=arm)
+        result = classify(q, tol_deg=args.tol_deg, thorough=args.thorough, arm=arm)
     except ValueError as exc:  # an arm of fewer than six joints
         raise UsageError(str(exc)) from None
     if kind == "json":
@@ -144,6 +152,12 @@ def add_classify(sub: argparse._SubParsersAction) -> None:
         help="with --file: table (default), csv, json (an array) or jsonl (one object a line); degrees",
     )  # fmt: skip
     p.add_argument("--output", metavar="PATH", help="with --file: write the results here (default stdout)")
+    p.add_argument(
+        "--thorough",
+        action="store_true",
+        help="one pose: search for the nearest singular pose from more starts (about 0.5 s; matters for "
+        "a pose far from any singular one)",
+    )
     add_batch_options(p)
     add_arm(p)
     p.set_defaults(func=_cmd_classify)

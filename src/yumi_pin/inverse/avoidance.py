@@ -33,7 +33,8 @@ from yumi_pin.inverse.solver import solve
 from yumi_pin.kinematics import as_state
 from yumi_pin.redundancy import arm_angle
 from yumi_pin.resolution import resolved
-from yumi_pin.singularities import classify, nearest_singular
+from yumi_pin.singularities import classify
+from yumi_pin.singularities.distance import nearest_found
 from yumi_pin.tolerances import IK_EXACT_TOL, RESIDUAL_FLOOR
 from yumi_pin.validation import positive
 
@@ -91,10 +92,11 @@ class Escape:
 
 
 def _distance(q: np.ndarray, arm: Arm) -> float:
-    """The distance (rad) to the nearest singular pose found from q; NaN (never "clear") when the
-    search does not converge: a clearance is claimed only on evidence."""
-    p = nearest_singular(q, arm=arm)
-    return p.distance if (p.converged or p.stalled) else math.nan
+    """The distance (rad) to the nearest singular pose found from q (the multi-start of
+    :mod:`yumi_pin.singularities.distance`); NaN (never "clear") when it finds none: a clearance is
+    claimed only on evidence."""
+    _, found, d = nearest_found(np.asarray(q, dtype=float)[None], arm)
+    return float(d[0]) if found[0] else math.nan
 
 
 def _pose_error(q: np.ndarray, pose: np.ndarray, arm: Arm) -> float:

@@ -18,8 +18,9 @@ from yumi_pin.singularities import (
     AlgorithmicSingularities,
     ConfigLabel,
     algorithmic_singularities,
-    nearest_singular,
 )
+from yumi_pin.singularities.distance import nearest_found
+from yumi_pin.singularities.screening import clearance
 from yumi_pin.vocabulary import Convention
 
 __all__ = ["IKResult", "IKSolution"]
@@ -43,7 +44,9 @@ class IKSolution:
     (``q_a + t, q_b - t`` keep tool0 and the arm angle for every t); q is then the member with the
     largest joint-limit margin, and the solution stands for the whole continuum.
     ``singular_distance`` (rad, computed on first use: a few ms): the joint-space distance to the
-    nearest singular pose (:func:`yumi_pin.nearest_singular`).
+    nearest singular pose found by the multi-start of :mod:`yumi_pin.singularities.distance` (an
+    upper bound of the true one); ``clearance`` (rad): the certified lower bound
+    (:func:`yumi_pin.singularities.screening.clearance`).
     """
 
     q: np.ndarray
@@ -72,9 +75,16 @@ class IKSolution:
 
     @cached_property
     def singular_distance(self) -> float:
-        """Joint-space distance (rad) to the nearest singular pose found from q; NaN if none found."""
-        p = nearest_singular(self.q, arm=self.arm)
-        return p.distance if p.converged or p.stalled else math.nan
+        """Joint-space distance (rad) to the nearest singular pose found from q (the multi-start);
+        NaN if none found."""
+        _, found, d = nearest_found(self.q[None], self.arm)
+        return float(d[0]) if found[0] else math.nan
+
+    @cached_property
+    def clearance(self) -> float:
+        """The certified lower bound (rad) of the distance to any singular pose."""
+        lower = float(clearance(self.q, arm=self.arm, engine="numpy"))
+        return lower if math.isnan(self.singular_distance) else min(lower, self.singular_distance)
 
     @property
     def q_deg(self) -> np.ndarray:
@@ -96,6 +106,7 @@ class IKSolution:
         }
         if singular_distance:
             out["singular_distance"] = self.singular_distance
+            out["clearance"] = self.clearance
         return out
 
 

@@ -32,9 +32,9 @@ from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.kinematics import State, as_state
 from yumi_pin.singularities.engine import Verdict, refuse_short, verdicts
 from yumi_pin.singularities.projection import landing
+from yumi_pin.singularities.screening import clearance
 from yumi_pin.singularities.wrench import Wrench, lost_motion
-from yumi_pin.tolerances import MAX_TOL, TOL
-from yumi_pin.validation import non_negative
+from yumi_pin.validation import tolerance
 
 __all__ = ["Classification", "classify", "tolerance"]
 
@@ -61,8 +61,12 @@ class Classification:
       :data:`yumi_pin.tolerances.DISTANCE_FLOOR` of 0 is 0.0) and its joint-space distance (rad): of the
       exactly singular poses found within the tolerance, the one of lowest rank, then one where the
       most specific case holds, then the nearest (for a regular pose: the nearest singular pose
-      found, beyond the tolerance, or None);
-    - ``singular_distance``: distance (rad) to the nearest exactly singular pose found, of any kind;
+      found, beyond the tolerance, or None where the multi-start finds none: an arm without
+      sheet joints, :func:`yumi_pin.singularities.distance.sheets`);
+    - ``singular_distance``: distance (rad) to the nearest exactly singular pose found, of any kind,
+      by the multi-start of :mod:`yumi_pin.singularities.distance` (an upper bound of the true one);
+    - ``clearance``: the certified lower bound (rad; :func:`yumi_pin.singularities.screening.clearance`):
+      no singular pose is nearer, so the nearest lies in ``[clearance, singular_distance]``;
     - ``case_distances``: each case found within the tolerance, with the distance (rad) to the
       nearest pose where it holds exactly;
     - ``lost_motion``: the reciprocal wrenches at ``nearest``; ``tol``: the tolerance (rad);
@@ -85,6 +89,7 @@ class Classification:
     singular_distance: float | None
     case_distances: Mapping[str, float] = field(default_factory=dict)
     arm: Arm | None = field(default=None, repr=False)
+    clearance: float = 0.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "q", read_only(self.q))
@@ -116,6 +121,11 @@ class Classification:
         return _deg(self.singular_distance)
 
     @property
+    def clearance_deg(self) -> float:
+        """:attr:`clearance` in degrees."""
+        return math.degrees(self.clearance)
+
+    @property
     def case_distances_deg(self) -> Mapping[str, float]:
         """:attr:`case_distances` in degrees."""
         return ReadOnlyMapping({k: math.degrees(v) for k, v in self.case_distances.items()})
@@ -143,28 +153,20 @@ class Classification:
             "nearest": None if self.nearest is None else self.nearest.tolist(),
             "nearest_deg": None if self.nearest is None else np.degrees(self.nearest).tolist(),
             "singular_distance_deg": self.singular_distance_deg,
+            "clearance_deg": self.clearance_deg,
             "case_distances_deg": dict(self.case_distances_deg),
             "lost_motion": [w.to_dict() for w in self.lost_motion],
             "tol_deg": self.tol_deg,
         }
 
 
-def tolerance(tol: float | None = None, tol_deg: float | None = None) -> float:
-    """The classification tolerance (rad) from ``tol`` (rad) or ``tol_deg`` (deg); default :data:`TOL`."""
-    if tol is not None and tol_deg is not None:
-        raise ValueError("give tol (radians) or tol_deg (degrees), not both")
-    if tol_deg is not None:
-        value = math.radians(non_negative(tol_deg, "tol_deg", "degrees"))
-    else:
-        value = TOL if tol is None else non_negative(tol, "tol", "radians")
-    if value > MAX_TOL:
-        given = f"tol_deg={tol_deg!r}" if tol_deg is not None else f"tol={tol!r}"
-        raise ValueError(f"the tolerance must be at most {MAX_TOL:.6g} rad (180 deg), got {given}")
-    return value
-
-
 def classify(
-    q: ArrayLike | State, *, tol: float | None = None, tol_deg: float | None = None, arm: Arm | None = None
+    q: ArrayLike | State,
+    *,
+    tol: float | None = None,
+    tol_deg: float | None = None,
+    thorough: bool = False,
+    arm: Arm | None = None,
 ) -> Classification:
     """Classify ``q`` (radians, or a :class:`yumi_pin.State`) into the arm's singularity cases.
 
@@ -172,6 +174,9 @@ def classify(
         q: the pose.
         tol: the tolerance (rad, joint-space norm; default :data:`yumi_pin.tolerances.TOL`, 0.3 deg).
         tol_deg: the tolerance in degrees instead (the command line's unit; for compatibility).
+        thorough: search for the nearest singular pose from more starts
+            (:mod:`yumi_pin.singularities.distance`, step 3; about 0.5 s a pose instead of 30 ms):
+            it matters only for the distance of a pose far from any singular one.
         arm: the arm (default YuMi, or the state's).
 
     Returns:
@@ -193,9 +198,14 @@ def classify(
     state = as_state(q, arm)
     refuse_short(state.arm)
     tol = tolerance(tol, tol_deg)
-    v = verdicts(state.q[None], tol, state.arm)[0]
+    if not isinstance(thorough, bool | np.bool_):
+        raise ValueError(f"thorough must be True or False, got {thorough!r}")
+    v = verdicts(state.q[None], tol, state.arm, thorough=bool(thorough))[0]
+    lower = clearance(state.q, arm=state.arm, engine="numpy")
+    if not math.isnan(v.singular_distance):
+        lower = min(lower, v.singular_distance)
     if not v.singular:
-        return _regular(state, tol, v)
+        return _regular(state, tol, v, lower)
     at = state.at(v.nearest)
     axes = at.joint_axes
     return Classification(
@@ -213,6 +223,7 @@ def classify(
         singular_distance=v.singular_distance,
         case_distances=v.case_distances,
         arm=state.arm,
+        clearance=lower,
     )
 
 
@@ -220,7 +231,7 @@ def _optional(value: float) -> float | None:
     return None if math.isnan(value) else float(value)
 
 
-def _regular(state: State, tol: float, v: Verdict) -> Classification:
+def _regular(state: State, tol: float, v: Verdict, lower: float) -> Classification:
     return Classification(
         q=state.q,
         rank=6,
@@ -235,4 +246,5 @@ def _regular(state: State, tol: float, v: Verdict) -> Classification:
         tol=tol,
         singular_distance=_optional(v.singular_distance),
         arm=state.arm,
+        clearance=lower,
     )

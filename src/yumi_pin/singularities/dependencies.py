@@ -87,7 +87,7 @@ def stacked_circuits(balanced: np.ndarray, rtol: float = RANK_RTOL) -> list[list
             free &= dep
         subsets += [tuple(t) for t in subs]
         found = np.concatenate([found, free], axis=1)
-    names = [tuple(i + 1 for i in t) for t in subsets]
+    names = [tuple(int(i) + 1 for i in t) for t in subsets]
     return [[names[j] for j in np.flatnonzero(row)] for row in found]
 
 

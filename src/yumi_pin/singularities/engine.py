@@ -7,8 +7,10 @@ values, retries and choice. ``classify(q)`` is one row of it (with the line geom
 motion added for the pose classified), and the batch engine hands it the poses screening flags,
 so the two cannot disagree: a row's digits do not depend on the other rows.
 
-Two shortcuts leave the results unchanged: a solve is skipped where its answer provably lies beyond
-the tolerance (:func:`_reach`), which would be discarded, and a pair of cases whose circuits nest
+The nearest singular pose is the multi-start's (:func:`yumi_pin.singularities.distance.nearest_found`:
+from q and from the sheet starts). Two shortcuts leave the results unchanged: a solve is skipped
+where its answer provably lies beyond the tolerance (:func:`yumi_pin.singularities.distance.reach`),
+which would be discarded, and a pair of cases whose circuits nest
 is not solved, since the circuits found at a pose never contain both. Joint values and distances
 in radians; screws ``[angular; linear / length]``.
 """
@@ -24,18 +26,16 @@ import numpy as np
 
 import yumi_pin.tolerances as tl
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.geometry import cross3
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.kinematics.stacked import joint_stack, stacked_screws
 from yumi_pin.singularities.dependencies import stacked_balanced, stacked_circuits, stacked_rank
+from yumi_pin.singularities.distance import REACH_MARGIN, nearest_found, reach, sets_reach
 from yumi_pin.singularities.nearest import nearest_singular_rows, nearest_with_circuits_rows
 from yumi_pin.singularities.projection import joint_distance, landing
 from yumi_pin.validation import non_negative
 
 __all__ = ["Verdict", "refuse_short", "verdicts"]
 
-#: A solve is skipped when its answer is provably this much (rad) beyond the tolerance.
-_REACH_MARGIN = 1e-6
 Sets = tuple[tuple[int, ...], ...]
 
 
@@ -63,49 +63,6 @@ class Verdict:
         object.__setattr__(self, "case_distances", ReadOnlyMapping(dict(self.case_distances)))
 
 
-def _reach(s: np.ndarray, circuit: tuple[int, ...], index: int, tol: float) -> np.ndarray:
-    """A lower bound (B,) of the joint motion (rad) from the poses of the screws s (B, 6, n) to any
-    pose where singular value ``index`` (0-based, largest first) of the screws of ``circuit`` is 0.
-
-    The rank of a set of axes does not change when the set moves rigidly, so only the joints strictly
-    between its first and last joint count. With the moments taken about a point among the axes and
-    the columns made unit at q, the columns change at most at the rate of their brackets with the
-    moving axes (moments grown as they may over the tolerance), and singular values move no faster
-    than the matrix (Weyl). The solve's exactly dependent poses are within 1e-7 of zero there.
-    """
-    cols, moved = np.array(circuit) - 1, np.arange(circuit[0], circuit[-1] - 1)
-    if index >= min(len(cols), 6):
-        return np.zeros(len(s))
-    w, v = s[:, :3].transpose(0, 2, 1), s[:, 3:].transpose(0, 2, 1)
-    centre = cross3(w, v)[:, np.union1d(cols, moved)].mean(axis=1)
-    m = v - cross3(centre[:, None], w)
-    col = np.concatenate([w, m], axis=2)[:, cols]
-    norm = np.linalg.norm(col, axis=2)
-    sigma = np.linalg.svd(col / norm[..., None], compute_uv=False)[:, index] - 1e-7
-    if moved.size == 0:
-        return np.where(sigma > 0, math.inf, 0.0)
-    mu = np.linalg.norm(m, axis=2)
-    grow = math.expm1(2 * math.sqrt(moved.size) * (tol + _REACH_MARGIN))
-    mu = mu + grow * mu[:, np.union1d(cols, moved)].max(axis=1)[:, None]
-    later = cols[None, :] > moved[:, None]
-    terms = (1 + (mu[:, cols][:, None, :] + mu[:, moved][:, :, None]) ** 2) / norm[:, None, :] ** 2
-    return np.maximum(sigma, 0.0) / np.sqrt(np.sum(terms * later, axis=(1, 2)))
-
-
-def _sets_reach(s: np.ndarray, sets: Sets, tol: float, cache: dict) -> np.ndarray:
-    """A lower bound (B,) of the distance to a pose where every set is dependent: sets whose moving
-    joints are disjoint add in quadrature."""
-    for c in sets:
-        if c not in cache:
-            cache[c] = (_reach(s, c, len(c) - 1, tol), set(range(c[0] + 1, c[-1])))
-    best = np.zeros(len(s))
-    for size in range(1, len(sets) + 1):
-        for group in itertools.combinations(sets, size):
-            if all(not cache[a][1] & cache[b][1] for a, b in itertools.combinations(group, 2)):
-                best = np.maximum(best, np.sqrt(sum(cache[c][0] ** 2 for c in group)))
-    return best
-
-
 def _evaluate(arm: Arm, x: np.ndarray) -> tuple[np.ndarray, list[list[tuple[int, ...]]]]:
     """:func:`yumi_pin.singularities.screw_rank` and :func:`yumi_pin.singularities.circuits` at the
     poses x (B, n)."""
@@ -122,24 +79,25 @@ def refuse_short(arm: Arm) -> None:
         )
 
 
-def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None) -> list[Verdict]:
+def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None, *, thorough: bool = False) -> list[Verdict]:
     """The classification (:func:`yumi_pin.classify`'s steps) of every row of ``q`` ((M, n), rad) at
-    the tolerance ``tol`` (rad): one :class:`Verdict` a row, each the same as for that pose alone."""
+    the tolerance ``tol`` (rad): one :class:`Verdict` a row, each the same as for that pose alone.
+    ``thorough``: the nearest singular pose by the thorough multi-start
+    (:func:`yumi_pin.singularities.distance.nearest_found`)."""
     arm = resolve(arm)
     refuse_short(arm)
     q, tol = joint_stack(q, arm), non_negative(tol, "tol", "radians")
     if len(q) == 0:
         return []
     cat, within = arm.cases, tol + tl.DISTANCE_FLOOR
-    beyond = within + _REACH_MARGIN
+    beyond = within + REACH_MARGIN
     s0 = stacked_screws(q, arm=arm)
-    generic = nearest_singular_rows(q, 1, arm=arm)
-    xg, cg = generic.q, generic.converged
-    dg = joint_distance(xg, q)
+    xg, cg, dg = nearest_found(q, arm, thorough=thorough)  # the multi-start: q, the sheet starts
+    dg = np.where(cg, joint_distance(np.where(cg[:, None], xg, q), q), math.inf)
     live = ~cg | (dg <= within)
     found: list[list] = [[] for _ in q]  # per pose: (rank, specificity, distance, pose, circuits)
     cases: list[dict[str, float]] = [{} for _ in q]
-    reach: dict = {}
+    reach_cache: dict = {}
     bounds: dict = {}
 
     def consider(poses: np.ndarray, x: np.ndarray, ok: np.ndarray, sets: list) -> list[tuple[int, float]]:
@@ -159,7 +117,7 @@ def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None) -> list[Verdict]
 
     def solve(requests: list[tuple[int, Sets]]) -> list[tuple[int, Sets, float]]:
         for ss in {ss for _, ss in requests} - set(bounds):
-            bounds[ss] = _sets_reach(s0, ss, tol, reach)
+            bounds[ss] = sets_reach(s0, ss, tol, reach_cache)
         requests = [(p, ss) for p, ss in requests if bounds[ss][p] <= beyond]
         if not requests:
             return []
@@ -179,7 +137,7 @@ def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None) -> list[Verdict]
         for p, ss, d in solved:
             cases[p][names[ss]] = d
         solve(_combinations(cat, cases, every))
-    pose4 = every[_reach(s0[every], tuple(range(1, arm.nq + 1)), 4, tol) <= beyond]
+    pose4 = every[reach(s0[every], tuple(range(1, arm.nq + 1)), 4, tol) <= beyond]
     if pose4.size:
         sol4 = nearest_singular_rows(q[pose4], 2, arm=arm)
         consider(pose4, sol4.q, sol4.converged, [None] * pose4.size)
@@ -227,6 +185,6 @@ def _verdict(cat, found: list, cases: dict, dg: float, xg: np.ndarray, cg: bool,
         return Verdict(6, False, (), None, (), d, xg if cg else None, d)  # regular: listed means nothing
     rank, _, d, x, fs = min(found, key=lambda c: c[:3])
     labels = () if cat is None else cat.cases_of(fs)
-    single = dg if cg else min(c[2] for c in found)
+    single = min([dg if cg else math.inf] + [c[2] for c in found])
     listed = None if cat is None else bool(labels)
     return Verdict(rank, True, labels, listed, tuple(fs), d, x, single, cases)

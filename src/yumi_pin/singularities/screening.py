@@ -17,7 +17,7 @@ from yumi_pin.arms import Arm, resolve
 from yumi_pin.kinematics.stacked import joint_stack
 from yumi_pin.singularities import kernels
 from yumi_pin.singularities.bounds import screen_bound
-from yumi_pin.singularities.classification import tolerance
+from yumi_pin.validation import tolerance
 
 __all__ = [
     "CHUNK",
