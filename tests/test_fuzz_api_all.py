@@ -465,6 +465,8 @@ PARAMS: dict[str, st.SearchStrategy] = {
     "delta": numbers(),
     "max_step": numbers(1e-6, 1e-200),
     "clearance": numbers(),
+    "refine_below": numbers(),
+    "thorough": st.one_of(st.just(False), flags),
     "other_solutions": st.one_of(st.just(False), flags),
     "within_limits": flags,
     "config": configs,

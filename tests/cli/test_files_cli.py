@@ -236,8 +236,9 @@ def test_line_numbers_do_not_drift_on_characters_splitlines_splits_at(tmp_path, 
     assert len(text.splitlines()) > 5  # str.splitlines would count more lines
     path.write_text(text, encoding="utf-8")
     classify_refuses(path, "odd.csv line 5: q3: 'oops' is not a number")
+    path.write_text(text.replace("x,1,2,oops,4,5,6,7\n", ""), encoding="utf-8")  # the good rows alone
     code, out, _ = run_main(["classify", "--file", str(path), "--format", "jsonl"], tmp_path)
-    assert code == 2 and out.count('"line 3"') == 1 and out.count('"line 4"') == 1
+    assert code == 0 and out.count('"line 3"') == 1 and out.count('"line 4"') == 1
 
 
 def test_old_mac_line_ends_are_lines_too(tmp_path):

@@ -171,8 +171,8 @@ def _refine_clears(parts: tuple[np.ndarray, ...], b: ScreenBound, t: np.ndarray 
     rem = 0.5 * t * t * mq + t**3 * b.m3 / 6.0
     e1 = (t * rate + rem) * (1 + 1e-12) + slack  # the factor: the rounding of the bounds themselves
     e2 = (t * lip + rem) * (1 + 1e-12) + slack
-    c0 = (b.eps + e2) / s5
     with np.errstate(invalid="ignore", divide="ignore"):
+        c0 = (b.eps + e2) / s5  # inf where sigma_5 = 0 (rank 4 or less): not cleared
         return (c0 < 1) & ((s6 - e1) * np.sqrt(np.maximum(1 - c0 * c0, 0.0)) - e2 * c0 > b.eps)
 
 

@@ -62,16 +62,19 @@ def _singular_equations(arm: Arm, corank: int):
 
 def _circuit_equations(arm: Arm, joints: np.ndarray, used: np.ndarray):
     """For each set C of row i (``joints[i]``, (P, K) 0-based, padded where ``used`` is False):
-    ``S_C(x) lam_C = 0`` and ``|lam_C|^2 = 1``; the unknowns are P blocks of K coefficients (the
-    padding stays 0). (x, u, rows) -> F (B, 7 P), A (B, 7 P, n + P K)."""
+    ``S_C(x) lam_C = 0`` and ``|lam_C|^2 = 1``; the unknowns are P blocks of K coefficients. A padding
+    coefficient has the equation ``lam = 0`` (where ``used`` it is the empty equation ``0 = 0``), so it
+    stays 0 however ill-conditioned the rest: a zero column would let the least-squares step move it.
+    (x, u, rows) -> F (B, 7 P + P K), A (B, 7 P + P K, n + P K): the sets' rows, then the padding's."""
     p_count, k_count = joints.shape[1:]
 
     def equations(x: np.ndarray, u: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         b, n = x.shape
         s = stacked_screws(x, arm=arm)
         d, lam = brackets(s), u.reshape(b, p_count, k_count)
+        pad = ~used[rows]
         pick = (np.arange(b)[:, None, None], joints[rows])
-        sel = s.transpose(0, 2, 1)[pick] * used[rows][..., None]  # (b, P, K, 6)
+        sel = s.transpose(0, 2, 1)[pick] * ~pad[..., None]  # (b, P, K, 6)
         dsel = d.transpose(0, 2, 1, 3)[pick]  # (b, P, K, n, 6)
         f = np.concatenate(
             [np.einsum("bpk,bpka->bpa", lam, sel), np.einsum("bpk,bpk->bp", lam, lam)[..., None] - 1.0],
@@ -83,7 +86,10 @@ def _circuit_equations(arm: Arm, joints: np.ndarray, used: np.ndarray):
             cols = slice(n + p * k_count, n + (p + 1) * k_count)
             a[:, p, :6, cols] = sel[:, p].transpose(0, 2, 1)
             a[:, p, 6, cols] = 2 * lam[:, p]
-        return f.reshape(b, 7 * p_count), a.reshape(b, 7 * p_count, -1)
+        held = np.zeros((b, p_count * k_count, n + p_count * k_count))
+        held[:, :, n:] = np.eye(p_count * k_count)[None] * pad.reshape(b, -1)[:, :, None]
+        f_all = np.concatenate([f.reshape(b, 7 * p_count), (lam * pad).reshape(b, -1)], axis=1)
+        return f_all, np.concatenate([a.reshape(b, 7 * p_count, -1), held], axis=1)
 
     return equations
 

@@ -17,7 +17,7 @@ from yumi_pin.arms import Arm, resolve
 from yumi_pin.kinematics.stacked import joint_stack
 from yumi_pin.singularities import kernels
 from yumi_pin.singularities.bounds import screen_bound
-from yumi_pin.validation import tolerance
+from yumi_pin.validation import non_negative, tolerance
 
 __all__ = [
     "CHUNK",
@@ -140,6 +140,7 @@ def clearance(
     if arm.nq < 6:
         raise ValueError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
     engine_of(engine, 0)
+    refine_below = non_negative(refine_below, "refine_below", "radians")
     stack, single = pose_stack(q, arm)
     which = engine_of(engine, len(stack))
     size = _chunk(chunk, which)
