@@ -20,13 +20,14 @@ several poses and keeps the nearest landing:
    landing.
 
 Steps 1 and 2 are what :func:`yumi_pin.classify` and the batch engine run (a few milliseconds a
-pose); on uniform poses within YuMi's limits they find the nearest pose an independent multi-start
-(SLSQP from q and 12 random starts) finds for about 19 in 20, and where they do not, the thorough
-search does (tests/singularities/test_distance.py). Near a singular pose (within a few degrees)
-steps 1 and 2 already find the nearest. The distance found is an upper bound of the true one;
-:func:`yumi_pin.singularities.screening.clearance` is a certified lower bound;
-:func:`distance_to_singular` gives both. Joint values and distances in radians (joint-space
-Euclidean norm).
+pose; a pose whose own solve lands within the tolerance stops after step 1, since any nearer
+singular pose would be within it too). On uniform poses within YuMi's limits they find the nearest
+pose an independent multi-start (SLSQP from q and 12 random starts) finds for about 19 in 20, and
+where they do not, the thorough search does (tests/singularities/test_distance.py). Near a
+singular pose (within a few degrees) steps 1 and 2 already find the nearest. The distance found is
+an upper bound of the true one; :func:`yumi_pin.singularities.screening.clearance` is a certified
+lower bound; :func:`distance_to_singular` gives both. Joint values and distances in radians
+(joint-space Euclidean norm).
 """
 
 from __future__ import annotations
@@ -183,32 +184,38 @@ def _random_starts(arm: Arm, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def nearest_found(
-    q: np.ndarray, arm: Arm | None = None, *, thorough: bool = False
+    q: np.ndarray, arm: Arm | None = None, *, thorough: bool = False, enough: float = 0.0
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The nearest singular pose the multi-start (the module docstring; step 3 with ``thorough``)
     finds from every row of ``q`` ((B, n), rad): the poses (B, n), whether one was found (B,), and
-    the distances (B,; inf where none). Each row's answer is that pose's alone."""
+    the distances (B,; inf where none). A row whose own solve (step 1) lands within ``enough`` (rad)
+    stops there: the classification passes its tolerance, within which any nearer landing would be
+    too. Each row's answer is that pose's alone."""
     arm = resolve(arm)
     q = joint_stack(q, arm)
     b = len(q)
     best_x, best_d = np.full(q.shape, np.nan), np.full(b, math.inf)
     if not b:
         return best_x, np.zeros(0, dtype=bool), best_d
-    rows, starts = _sheet_starts(arm, q)
+    own = nearest_singular_rows(q, 1, arm=arm)
+    _keep_nearest(q, np.arange(b), own.q, own.converged, best_x, best_d)
+    more = np.flatnonzero(~(best_d <= enough))
+    rows, starts = _sheet_starts(arm, q[more])
+    rows = more[rows]
     if rows.size:  # a start with two coincident pairs is itself singular
         singular = stacked_rank(stacked_balanced(stacked_screws(starts, arm=arm))) < 6
         _keep_nearest(q, rows, starts, singular, best_x, best_d)
-    rows = np.concatenate([np.arange(b), rows])
-    starts = np.concatenate([q, starts])
     if thorough:
-        more_rows, more = _random_starts(arm, q)
-        rows, starts = np.concatenate([rows, more_rows]), np.concatenate([starts, more])
-    sol = nearest_singular_rows(q[rows], 1, arm=arm, start=starts)
-    _keep_nearest(q, rows, sol.q, sol.converged, best_x, best_d)
-    if thorough and arm.cases is not None:
-        _from_cases(arm, q, best_x, best_d)
-    found = np.isfinite(best_d)
-    return best_x, found, best_d
+        more_rows, extra = _random_starts(arm, q[more])
+        rows, starts = np.concatenate([rows, more[more_rows]]), np.concatenate([starts, extra])
+    if rows.size:
+        sol = nearest_singular_rows(q[rows], 1, arm=arm, start=starts)
+        _keep_nearest(q, rows, sol.q, sol.converged, best_x, best_d)
+    if thorough and arm.cases is not None and more.size:
+        sub_x, sub_d = best_x[more], best_d[more]
+        _from_cases(arm, q[more], sub_x, sub_d)
+        best_x[more], best_d[more] = sub_x, sub_d
+    return best_x, np.isfinite(best_d), best_d
 
 
 def _from_cases(arm: Arm, q: np.ndarray, best_x: np.ndarray, best_d: np.ndarray) -> None:

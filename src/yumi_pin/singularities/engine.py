@@ -92,7 +92,7 @@ def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None, *, thorough: boo
     cat, within = arm.cases, tol + tl.DISTANCE_FLOOR
     beyond = within + REACH_MARGIN
     s0 = stacked_screws(q, arm=arm)
-    xg, cg, dg = nearest_found(q, arm, thorough=thorough)  # the multi-start: q, the sheet starts
+    xg, cg, dg = nearest_found(q, arm, thorough=thorough, enough=within)  # the multi-start
     dg = np.where(cg, joint_distance(np.where(cg[:, None], xg, q), q), math.inf)
     live = ~cg | (dg <= within)
     found: list[list] = [[] for _ in q]  # per pose: (rank, specificity, distance, pose, circuits)
