@@ -18,6 +18,7 @@ import pinocchio as pin
 from bench_model import best_of  # the same timing loop as the model benchmark
 
 import yumi_pin
+import yumi_pin.redundancy
 
 RESULTS = Path(__file__).parent / "results" / "arm_angle.json"
 
@@ -40,7 +41,7 @@ def main() -> None:
         "arm_angle (abb)": (yumi_pin.arm_angle, yumi_pin.fk, poses),
         "arm_angle (seed)": (lambda q: yumi_pin.arm_angle(q, "seed"), yumi_pin.fk, poses),
         "arm_angle_jacobian (analytic) vs finite differences": (
-            yumi_pin.arm_angle_jacobian,
+            yumi_pin.redundancy.arm_angle_jacobian,
             finite_difference_gradient,
             poses,
         ),

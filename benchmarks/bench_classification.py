@@ -16,6 +16,8 @@ import pinocchio as pin
 from bench_model import best_of  # the same timing loop as the model benchmark
 
 import yumi_pin
+import yumi_pin.kinematics
+import yumi_pin.seed
 from yumi_pin.singularities import circuits, nearest_singular
 
 RESULTS = Path(__file__).parent / "results" / "classification.json"
@@ -24,7 +26,7 @@ RESULTS = Path(__file__).parent / "results" / "classification.json"
 def main() -> None:
     rng = np.random.default_rng(0)
     regular = rng.uniform(yumi_pin.YUMI.lower, yumi_pin.YUMI.upper, size=(100, 7))
-    examples = np.array([ex.q for ex in yumi_pin.paper_examples() if ex.singular])
+    examples = np.array([ex.q for ex in yumi_pin.seed.paper_examples() if ex.singular])
     nearest = np.array([yumi_pin.classify(q).nearest for q in examples])
     # 0.05-0.25 deg from the seed's rank-4 combinations (A1b with A1a, A3a, A4a), where the singular
     # set's strata meet and the nearest-pose solves are hardest
@@ -41,7 +43,7 @@ def main() -> None:
     near_rank_4 = np.repeat(combinations, 10, axis=0) + sizes * directions
 
     def svd(q):
-        return np.linalg.svd(yumi_pin.dimensionless_jacobian(q, angular_first=True))
+        return np.linalg.svd(yumi_pin.kinematics.dimensionless_jacobian(q, angular_first=True))
 
     cases = {
         "classify, random regular poses vs nearest_singular": (yumi_pin.classify, nearest_singular, regular),
@@ -52,7 +54,7 @@ def main() -> None:
             near_rank_4,
         ),
         "circuits at exactly singular poses vs one SVD of J": (
-            lambda q: circuits(yumi_pin.dimensionless_jacobian(q, angular_first=True)),
+            lambda q: circuits(yumi_pin.kinematics.dimensionless_jacobian(q, angular_first=True)),
             svd,
             nearest,
         ),

@@ -18,6 +18,7 @@ import numpy as np
 import pinocchio as pin
 
 import yumi_pin
+import yumi_pin.kinematics
 
 RESULTS = Path(__file__).parent / "results" / "model.json"
 
@@ -36,7 +37,7 @@ def best_of(fn, poses: np.ndarray, repeat: int = 5) -> float:
 def main() -> None:
     rng = np.random.default_rng(0)
     poses = rng.uniform(yumi_pin.YUMI.lower, yumi_pin.YUMI.upper, size=(2000, 7))
-    model = yumi_pin.load_model()
+    model = yumi_pin.kinematics.load_model()
     data = model.createData()
     tool = model.getFrameId("tool0")
 
@@ -56,9 +57,9 @@ def main() -> None:
         "a new pinocchio.Data (what a q-only call adds)": (lambda q: pin.Data(shared), raw_fk),
         "jacobian": (yumi_pin.jacobian, raw_jacobian),
         "jacobian, your own Data": (lambda q: yumi_pin.State(q, data=own).jacobian(), raw_jacobian),
-        "dh_frames (numpy, no Pinocchio)": (yumi_pin.dh_frames, raw_fk),
-        "seed_screws (closed form)": (yumi_pin.seed_screws, raw_jacobian),
-        "singular_value_ratio": (yumi_pin.singular_value_ratio, raw_jacobian),
+        "dh_frames (numpy, no Pinocchio)": (yumi_pin.kinematics.dh_frames, raw_fk),
+        "seed_screws (closed form)": (yumi_pin.kinematics.seed_screws, raw_jacobian),
+        "singular_value_ratio": (yumi_pin.kinematics.singular_value_ratio, raw_jacobian),
     }
     rows = []
     for name, (ours, baseline) in cases.items():

@@ -21,6 +21,8 @@ from bench_model import best_of  # the same timing loop as the model benchmark
 from pinocchio.visualize import MeshcatVisualizer
 
 import yumi_pin
+import yumi_pin.kinematics
+import yumi_pin.seed
 from yumi_pin import viz
 
 RESULTS = Path(__file__).parent / "results" / "viz.json"
@@ -29,7 +31,7 @@ RESULTS = Path(__file__).parent / "results" / "viz.json"
 def bare_export(q) -> str:
     with viz.MeshcatServer() as server:
         vis = server.visualizer()
-        viewer = MeshcatVisualizer(*yumi_pin.load_models())
+        viewer = MeshcatVisualizer(*yumi_pin.kinematics.load_models())
         viewer.initViewer(viewer=vis)
         viewer.loadViewerModel("yumi")
         viewer.display(q)
@@ -43,7 +45,7 @@ def main() -> None:
     timings = {
         "case_scene vs classify": (
             lambda c: viz.case_scene(c),
-            lambda c: yumi_pin.classify(yumi_pin.paper_example(c).q),
+            lambda c: yumi_pin.classify(yumi_pin.seed.paper_example(c).q),
             cases,
         ),
         "static_html vs bare meshcat export": (viz.static_html, lambda s: bare_export(s.q), scenes),

@@ -21,6 +21,10 @@ from pathlib import Path
 import numpy as np
 
 import yumi_pin
+import yumi_pin.kinematics
+import yumi_pin.redundancy
+import yumi_pin.seed
+import yumi_pin.singularities
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import pages  # docs/pages.py, beside this script
@@ -67,7 +71,7 @@ def _deg(value: float, digits: int = 2) -> str:
 
 def _angles(q_deg) -> tuple[float, float, float, float, float]:
     q = np.radians(q_deg)
-    g = yumi_pin.arm_angle_geometry(q)
+    g = yumi_pin.redundancy.arm_angle_geometry(q)
     return (
         math.degrees(yumi_pin.arm_angle(q, "abb", "z")),
         math.degrees(yumi_pin.arm_angle(q, "abb", "y")),
@@ -111,7 +115,7 @@ def singularity_table() -> str:
         ("q2 = 0 (pose 6 otherwise)", (*FIGURE_POSE[:1], 0.0, *FIGURE_POSE[2:])),
         ("q6 = 0 (pose 6 otherwise)", (*FIGURE_POSE[:5], 0.0, *FIGURE_POSE[6:])),
         ("the augmentation example", AUGMENTATION_EXAMPLE),
-        ("the seed's Fig. 4", yumi_pin.paper_example("Fig4").q_deg),
+        ("the seed's Fig. 4", yumi_pin.seed.paper_example("Fig4").q_deg),
     ]
     lines = [
         "| pose | reported | abs(q2) (deg) | abs(q6) (deg) | abs(dpsi/dq . n) | representation sine | "
@@ -166,15 +170,16 @@ def cli_example() -> str:
 
 def fig4_table() -> str:
     """Following the self-motion from Fig. 4 to raise the arm angle: it stops at an extremum."""
-    q = yumi_pin.paper_example("Fig4").q
+    q = yumi_pin.seed.paper_example("Fig4").q
     head = "| arm angle turned (deg) | d psi/dq . n (rad/rad) | joint 3 in n | det J_-3 |"
     lines = [head + " to the third boundary (deg) |", "|---|---|---|---|---|"]
     for turned in (0.0, 0.1, 0.15, 0.156):
         x = yumi_pin.move_arm_angle(q, math.radians(turned), max_step=math.radians(0.01)) if turned else q
         boundary = _deg(math.degrees(yumi_pin.kinematic_limitation(x).distance), 3)
         lines.append(
-            f"| {turned:g} | {yumi_pin.arm_angle_rate(x):.4f} | {yumi_pin.null_space(x)[2, 0]:.4f} | "
-            f"{yumi_pin.jacobian_minor(x, 3):.4f} | {boundary} |"
+            f"| {turned:g} | {yumi_pin.redundancy.arm_angle_rate(x):.4f} | "
+            f"{yumi_pin.kinematics.null_space(x)[2, 0]:.4f} | "
+            f"{yumi_pin.singularities.jacobian_minor(x, 3):.4f} | {boundary} |"
         )
     try:
         yumi_pin.move_arm_angle(q, math.radians(10))
@@ -263,9 +268,9 @@ BLUE, ORANGE, RED, GREEN, GREY, PURPLE = "#1f77b4", "#ff7f0e", "#d62728", "#2ca0
 def figure() -> str:
     """The SVG of the two-panel figure (deterministic text)."""
     q = np.radians(FIGURE_POSE)
-    g = yumi_pin.arm_angle_geometry(q)
-    dh = yumi_pin.frames(q)
-    joints = yumi_pin.joint_placements(q)
+    g = yumi_pin.redundancy.arm_angle_geometry(q)
+    dh = yumi_pin.kinematics.frames(q)
+    joints = yumi_pin.kinematics.joint_placements(q)
     psi = yumi_pin.arm_angle(q, "abb", "z")
     phi = yumi_pin.arm_angle(q, "seed", "axis1")
     svg = _Svg(1000, 560)

@@ -589,10 +589,11 @@ def rapid_texts() -> list[str]:
     import numpy as np
 
     import yumi_pin
+    import yumi_pin.inverse.rapid
 
     q = np.radians([10, 20, 30, 40, 50, 60, 70])
-    jt = yumi_pin.format_jointtarget(q)
-    rt = yumi_pin.format_robtarget(yumi_pin.fk(q), 0.3, (0, 0, 0, 4))
+    jt = yumi_pin.inverse.rapid.format_jointtarget(q)
+    rt = yumi_pin.inverse.rapid.format_robtarget(yumi_pin.fk(q), 0.3, (0, 0, 0, 4))
     return [
         jt,
         rt,

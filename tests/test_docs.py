@@ -11,14 +11,10 @@ from xml.etree import ElementTree
 import numpy as np
 import pytest
 
-from yumi_pin import (
-    arm_angle_geometry,
-    augmented_jacobian,
-    jacobian,
-    kinematic_limitation,
-    paper_example,
-    singular_value_ratio,
-)
+from yumi_pin import jacobian, kinematic_limitation
+from yumi_pin.kinematics import singular_value_ratio
+from yumi_pin.redundancy import arm_angle_geometry, augmented_jacobian
+from yumi_pin.seed import paper_example
 
 REPO = Path(__file__).resolve().parents[1]
 

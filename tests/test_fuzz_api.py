@@ -11,6 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin
+import yumi_pin.seed
 from yumi_pin import YUMI, Arm, State
 from yumi_pin.arms import resolve
 from yumi_pin.tolerances import MAX_TOL
@@ -68,7 +69,7 @@ def test_state_takes_a_pose_or_says_why_not(q):
 @FUZZ
 @given(tol=anything)
 def test_classify_tolerance_is_checked(tol):
-    q = yumi_pin.paper_example("Fig4").q
+    q = yumi_pin.seed.paper_example("Fig4").q
     try:
         result = yumi_pin.classify(q, tol=tol)
     except ValueError as exc:

@@ -22,6 +22,7 @@ from __future__ import annotations
 import dataclasses
 import datetime
 import enum
+import importlib
 import inspect
 import math
 import time
@@ -38,6 +39,13 @@ from hypothesis import strategies as st
 
 import fuzzing as fz
 import yumi_pin
+import yumi_pin.geometry
+import yumi_pin.kinematics
+import yumi_pin.kinematics.collision
+import yumi_pin.redundancy
+import yumi_pin.seed
+import yumi_pin.singularities
+import yumi_pin.vocabulary
 from conftest import REPO
 from yumi_pin import IIWA, YUMI, State
 
@@ -48,10 +56,19 @@ CALL_SECONDS = 10.0
 NOT_FUZZED = {
     "paper_examples": "takes no arguments",
 }
+
+
+def public(name: str):
+    """A public name: the top level's (``yumi_pin.__all__``), or one that moved to a subpackage."""
+    if name in yumi_pin.MOVED:
+        return getattr(importlib.import_module(yumi_pin.MOVED[name]), name)
+    return getattr(yumi_pin, name)
+
+
 API_FUNCTIONS = sorted(
     n
-    for n in yumi_pin.__all__
-    if callable(getattr(yumi_pin, n)) and not isinstance(getattr(yumi_pin, n), type) and n not in NOT_FUZZED
+    for n in [*yumi_pin.__all__, *yumi_pin.MOVED]
+    if callable(public(n)) and not isinstance(public(n), type) and n not in NOT_FUZZED
 )
 
 # ---- values -------------------------------------------------------------------------------------------
@@ -280,7 +297,7 @@ conventions = st.sampled_from(
 references = st.one_of(
     st.sampled_from(
         [
-            *yumi_pin.Reference,
+            *yumi_pin.vocabulary.Reference,
             "z",
             "y",
             "axis1",
@@ -378,7 +395,7 @@ def rotations() -> st.SearchStrategy:
 
 
 def _screws_of(q: np.ndarray, kind: int):
-    s = yumi_pin.seed_screws(q)
+    s = yumi_pin.kinematics.seed_screws(q)
     return [
         s,
         s[:, :3],
@@ -414,7 +431,7 @@ def line_sets(draw):
     if mode == 2 and chosen:
         direction = draw(st.sampled_from([[0, 0, 0], [math.nan, 0, 1], [1e300, 0, 0], [1e-300, 0, 0]]))
         try:
-            chosen[0] = yumi_pin.Line(np.array(direction, float), chosen[0].point)
+            chosen[0] = yumi_pin.geometry.Line(np.array(direction, float), chosen[0].point)
         except ValueError as exc:  # a Line refuses a zero or non-finite direction itself
             assert "a line's direction" in str(exc)
     if mode == 3:
@@ -436,7 +453,7 @@ PATHS = [
 ]
 URDFS = [
     None,
-    yumi_pin.URDF_PATH,
+    yumi_pin.kinematics.URDF_PATH,
     str(REPO / "urdf" / "iiwa14.urdf"),
     "missing.urdf",
     "",
@@ -499,7 +516,7 @@ PARAMS: dict[str, st.SearchStrategy] = {
     ),
     "text": st.sampled_from(RAPID),
     "case": st.sampled_from(
-        [*(e.case for e in yumi_pin.paper_examples()), "a2a", "fig4", "", None, 1, "A9", "x" * 999]
+        [*(e.case for e in yumi_pin.seed.paper_examples()), "a2a", "fig4", "", None, 1, "A9", "x" * 999]
     ),
     "joints": st.sampled_from(
         [None, [2, 3, 4, 5], (1, 3), [1, 1], [0], [8], [], "1,2", [1.5], [True, 2], range(1, 8)]
@@ -560,7 +577,7 @@ ALWAYS: dict[str, set[str]] = {"from_abb": {"eax_a"}, "ik": {"arm_angle"}}
 
 
 def _parameters(name: str) -> list[inspect.Parameter]:
-    fn = getattr(yumi_pin, name)
+    fn = public(name)
     return [
         p
         for p in inspect.signature(fn).parameters.values()
@@ -733,7 +750,7 @@ def re_path(found: list[tuple[str, object]]) -> str:
 def check_call(name: str, kwargs: dict, group: str | None = None):
     """Call ``yumi_pin.<name>(**kwargs)`` under the rules of this file; return its result or None."""
     group = group or f"api {name}"
-    fn = getattr(yumi_pin, name)
+    fn = public(name)
     example = f"yumi_pin.{name}({_shown(kwargs)})"
     originals = {k: _snapshot(v) for k, v in kwargs.items()}
     start = time.perf_counter()
@@ -868,7 +885,7 @@ def _plain(value, depth: int = 0):
         }
     if isinstance(value, list | tuple):
         return [_plain(v, depth + 1) for v in value]
-    if isinstance(value, yumi_pin.Line | yumi_pin.Plane):
+    if isinstance(value, yumi_pin.geometry.Line | yumi_pin.geometry.Plane):
         return _plain(vars(value), depth + 1)
     return value
 
@@ -883,33 +900,33 @@ def _oriented_null_space(n: np.ndarray) -> np.ndarray:
 #: and what makes two answers comparable (a null space as its projector, a direction up to sign).
 INVARIANCE = {
     "fk": lambda q: yumi_pin.fk(q),
-    "frames": lambda q: yumi_pin.frames(q),
-    "dh_frames": lambda q: yumi_pin.dh_frames(q),
-    "joint_placements": lambda q: yumi_pin.joint_placements(q),
-    "frame_placement": lambda q: yumi_pin.frame_placement(q, "F4"),
+    "frames": lambda q: yumi_pin.kinematics.frames(q),
+    "dh_frames": lambda q: yumi_pin.kinematics.dh_frames(q),
+    "joint_placements": lambda q: yumi_pin.kinematics.joint_placements(q),
+    "frame_placement": lambda q: yumi_pin.kinematics.frame_placement(q, "F4"),
     "joint_axes": lambda q: yumi_pin.joint_axes(q),
     "jacobian": lambda q: yumi_pin.jacobian(q, "tool0", "wcp"),
-    "dimensionless_jacobian": lambda q: yumi_pin.dimensionless_jacobian(q),
-    "seed_screws": lambda q: yumi_pin.seed_screws(q),
-    "singular_values": lambda q: yumi_pin.singular_values(q),
-    "singular_value_ratio": lambda q: yumi_pin.singular_value_ratio(q),
-    "null_space": lambda q: _oriented_null_space(yumi_pin.null_space(q)),
-    "jacobian_minor": lambda q: yumi_pin.jacobian_minor(q),
+    "dimensionless_jacobian": lambda q: yumi_pin.kinematics.dimensionless_jacobian(q),
+    "seed_screws": lambda q: yumi_pin.kinematics.seed_screws(q),
+    "singular_values": lambda q: yumi_pin.kinematics.singular_values(q),
+    "singular_value_ratio": lambda q: yumi_pin.kinematics.singular_value_ratio(q),
+    "null_space": lambda q: _oriented_null_space(yumi_pin.kinematics.null_space(q)),
+    "jacobian_minor": lambda q: yumi_pin.singularities.jacobian_minor(q),
     "config_label": lambda q: yumi_pin.config_label(q),
     "classify": lambda q: yumi_pin.classify(q),
-    "lost_motion": lambda q: yumi_pin.lost_motion(q),
+    "lost_motion": lambda q: yumi_pin.singularities.lost_motion(q),
     "nearest_singular": lambda q: yumi_pin.nearest_singular(q),
     "kinematic_limitation": lambda q: yumi_pin.kinematic_limitation(q),
     "algorithmic_singularities": lambda q: yumi_pin.algorithmic_singularities(q, "seed", "y"),
     "arm_angle": lambda q: {"psi": yumi_pin.arm_angle(q)},
-    "arm_angle_geometry": lambda q: yumi_pin.arm_angle_geometry(q, "axis1"),
-    "arm_angle_rate": lambda q: yumi_pin.arm_angle_rate(q),
-    "arm_angle_jacobian": lambda q: yumi_pin.arm_angle_jacobian(q),
-    "augmented_jacobian": lambda q: yumi_pin.augmented_jacobian(q),
-    "representation_measure": lambda q: yumi_pin.representation_measure(q),
+    "arm_angle_geometry": lambda q: yumi_pin.redundancy.arm_angle_geometry(q, "axis1"),
+    "arm_angle_rate": lambda q: yumi_pin.redundancy.arm_angle_rate(q),
+    "arm_angle_jacobian": lambda q: yumi_pin.redundancy.arm_angle_jacobian(q),
+    "augmented_jacobian": lambda q: yumi_pin.redundancy.augmented_jacobian(q),
+    "representation_measure": lambda q: yumi_pin.redundancy.representation_measure(q),
     "self_motion": lambda q: yumi_pin.self_motion(q),  # oriented by the minors of J (documented)
     "move_arm_angle": lambda q: {"q": yumi_pin.move_arm_angle(q, 0.05)},
-    "self_collision": lambda q: yumi_pin.self_collision(q),
+    "self_collision": lambda q: yumi_pin.kinematics.collision.self_collision(q),
     "screen": lambda q: yumi_pin.screen(q[None, :]),
     "classify_batch": lambda q: list(yumi_pin.classify_batch(q[None, :]).records()),
     "escape": lambda q: yumi_pin.escape(q, 0.02, other_solutions=False),

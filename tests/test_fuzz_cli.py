@@ -51,6 +51,9 @@ from hypothesis.control import currently_in_test_context
 
 import fuzzing as fz
 import yumi_pin
+import yumi_pin.geometry
+import yumi_pin.inverse.rapid
+import yumi_pin.seed
 from conftest import REPO, run_main
 from yumi_pin import IIWA, YUMI
 from yumi_pin.cli.app import build_parser
@@ -73,7 +76,7 @@ COMMANDS = list(SUBPARSERS)
 
 IIWA_URDF = str(REPO / "urdf" / "iiwa14.urdf")
 YUMI_URDF = str(REPO / "urdf" / "yumi_single_arm.urdf")
-CASES = [e.case for e in yumi_pin.paper_examples()]
+CASES = [e.case for e in yumi_pin.seed.paper_examples()]
 FIGURES = ["fig2a", "fig2b", "fig2i", "fig3", "fig4", "unlisted"]
 
 
@@ -391,7 +394,7 @@ pose_files = st.one_of(
 
 def _fixtures(folder: Path) -> None:
     """The files every case's folder holds: a good pose file, a bad URDF, an empty one, a folder."""
-    q = np.array([e.q_deg for e in yumi_pin.paper_examples()[:3]] + [[10, -60, 40, -70, 40, 50, 0]])
+    q = np.array([e.q_deg for e in yumi_pin.seed.paper_examples()[:3]] + [[10, -60, 40, -70, 40, 50, 0]])
     (folder / "p.csv").write_text(
         "t,q1,q2,q3,q4,q5,q6,q7\n" + "".join(f"{i},{','.join(map(str, r))}\n" for i, r in enumerate(q))
     )
@@ -414,14 +417,14 @@ def _ik_pose(q: np.ndarray, form: str, psi_deg: float, reach: float = 1.0) -> li
             "--xyz",
             *xyz,
             "--rpy",
-            *(repr(float(v)) for v in np.degrees(yumi_pin.matrix_to_rpy(pose[:3, :3]))),
+            *(repr(float(v)) for v in np.degrees(yumi_pin.geometry.matrix_to_rpy(pose[:3, :3]))),
         ]
     if form == "quat":
         import pinocchio as pin
 
         w = pin.Quaternion(pose[:3, :3]).coeffs()  # x y z w
         return ["--xyz", *xyz, "--quat", *(repr(float(v)) for v in (w[3], w[0], w[1], w[2]))]
-    return ["--robtarget", yumi_pin.format_robtarget(pose, math.radians(psi_deg), (0, 0, 0, 4))]
+    return ["--robtarget", yumi_pin.inverse.rapid.format_robtarget(pose, math.radians(psi_deg), (0, 0, 0, 4))]
 
 
 @st.composite

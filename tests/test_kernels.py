@@ -15,7 +15,9 @@ import sys
 import numpy as np
 import pytest
 
-from yumi_pin import classify, paper_examples, singular_value_ratio, tables
+from yumi_pin import classify
+from yumi_pin.kinematics import singular_value_ratio
+from yumi_pin.seed import paper_examples, tables
 
 #: Commands whose printed figures are all well above rounding, and one of each kind of pose: the
 #: main job, an exactly singular pose, a rank-4 combination, an unlisted singular pose, a regular one

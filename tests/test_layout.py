@@ -4,6 +4,7 @@ through the Arm it is given, modules stay small, and the public API is what the 
 from __future__ import annotations
 
 import ast
+import importlib
 from pathlib import Path
 
 import pytest
@@ -117,8 +118,14 @@ def test_modules_stay_small(path):
 
 
 def test_the_public_api():
+    assert len(yumi_pin.__all__) <= 45  # a small top level; the rest lives in the subpackages
     for name in yumi_pin.__all__:
         assert hasattr(yumi_pin, name), name
+    for name, home in yumi_pin.MOVED.items():  # the names that moved still work, and say where they went
+        assert name not in yumi_pin.__all__
+        with pytest.warns(DeprecationWarning, match=f"yumi_pin.{name} is {home}.{name} now"):
+            moved = getattr(yumi_pin, name)
+        assert moved is getattr(importlib.import_module(home), name)
     for core in ("Arm", "YUMI", "State", "fk", "jacobian", "classify", "arm_angle", "Classification"):
         assert core in yumi_pin.__all__
     # YuMi's 0.1 constants stay readable, from the arm

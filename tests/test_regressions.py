@@ -13,6 +13,14 @@ import numpy as np
 import pytest
 
 import yumi_pin
+import yumi_pin.arms
+import yumi_pin.geometry
+import yumi_pin.inverse.rapid
+import yumi_pin.kinematics
+import yumi_pin.kinematics.collision
+import yumi_pin.kinematics.srdf
+import yumi_pin.seed
+import yumi_pin.singularities
 from conftest import run_main
 from yumi_pin import YUMI
 from yumi_pin.tolerances import MOVE_MAX_STEP_FLOOR, MOVE_MAX_STEPS
@@ -167,7 +175,7 @@ def test_the_api_refuses_arrays_that_are_not_real_numbers(dtype):
         yumi_pin.classify,
         yumi_pin.jacobian,
         yumi_pin.arm_angle,
-        yumi_pin.self_collision,
+        yumi_pin.kinematics.collision.self_collision,
     ):
         with pytest.raises(ValueError, match=r"must be 7 numbers .*dtype"):
             fn(q)
@@ -220,13 +228,19 @@ def test_move_arm_angle_gives_up_after_its_step_cap():
 @pytest.mark.parametrize(
     ("call", "message"),
     [
-        (lambda q: yumi_pin.singular_values(q, length=0), "length must be a positive number of metres"),
-        (lambda q: yumi_pin.dimensionless_jacobian(q, length=0), "length must be a positive number"),
-        (lambda q: yumi_pin.circuits(np.zeros((6, 7))), "screw 1 is the zero screw"),
-        (lambda q: yumi_pin.circuits(np.full((6, 7), np.nan)), "screws must be finite numbers"),
+        (
+            lambda q: yumi_pin.kinematics.singular_values(q, length=0),
+            "length must be a positive number of metres",
+        ),
+        (
+            lambda q: yumi_pin.kinematics.dimensionless_jacobian(q, length=0),
+            "length must be a positive number",
+        ),
+        (lambda q: yumi_pin.singularities.circuits(np.zeros((6, 7))), "screw 1 is the zero screw"),
+        (lambda q: yumi_pin.singularities.circuits(np.full((6, 7), np.nan)), "screws must be finite numbers"),
         (lambda q: yumi_pin.within_limits(q, tol=math.nan), "tol must be a non-negative number"),
-        (lambda q: yumi_pin.null_space(q, rtol=math.nan), "rtol must be a relative tolerance"),
-        (lambda q: yumi_pin.lost_motion(q, rank=-1), "rank must be a whole number 0..6"),
+        (lambda q: yumi_pin.kinematics.null_space(q, rtol=math.nan), "rtol must be a relative tolerance"),
+        (lambda q: yumi_pin.singularities.lost_motion(q, rank=-1), "rank must be a whole number 0..6"),
         (lambda q: yumi_pin.nearest_singular(q, max_iter=0), "max_iter must be a whole number from 1"),
         (lambda q: yumi_pin.nearest_singular(q, corank=True), "corank must be 1 or 2"),
     ],
@@ -241,9 +255,12 @@ def test_the_api_says_what_is_wrong_with_a_tolerance_length_or_count(call, messa
 
 def test_circuits_of_huge_and_tiny_screws_are_those_of_the_screws():
     s = yumi_pin.State(np.zeros(7)).screws
-    expected = yumi_pin.circuits(s)
+    expected = yumi_pin.singularities.circuits(s)
     assert expected  # the zero pose is singular
-    assert yumi_pin.circuits(s * 1e300) == expected and yumi_pin.circuits(s * 1e-300) == expected
+    assert (
+        yumi_pin.singularities.circuits(s * 1e300) == expected
+        and yumi_pin.singularities.circuits(s * 1e-300) == expected
+    )
 
 
 # ---- found by the fuzz suite as it landed (tests/test_fuzz_cli.py, tests/test_fuzz_api_all.py) --
@@ -292,8 +309,8 @@ def test_the_sign_of_an_exactly_zero_minor_is_zero():
 def test_the_lost_motion_is_the_same_at_a_turn_of_q1():
     for q, arm in ((np.radians([160.6967116933954, 0, 0, 0, 0, 0, 0]), YUMI), (np.zeros(7), yumi_pin.IIWA)):
         turned = q + np.array([2 * math.pi, 0, 0, 0, 0, 0, 0])
-        a = np.array([w.vector for w in yumi_pin.lost_motion(q, arm=arm)])
-        b = np.array([w.vector for w in yumi_pin.lost_motion(turned, arm=arm)])
+        a = np.array([w.vector for w in yumi_pin.singularities.lost_motion(q, arm=arm)])
+        b = np.array([w.vector for w in yumi_pin.singularities.lost_motion(turned, arm=arm)])
         assert len(a) == len(b) >= 1
         np.testing.assert_allclose(a, b, atol=1e-9)
 
@@ -301,25 +318,33 @@ def test_the_lost_motion_is_the_same_at_a_turn_of_q1():
 @pytest.mark.parametrize(
     ("call", "exception", "message"),
     [
-        (lambda: yumi_pin.write_urdf("/proc/version"), ValueError, "cannot write"),
-        (lambda: yumi_pin.write_srdf("/proc/nope/x"), ValueError, "/proc/nope"),
-        (lambda: yumi_pin.paper_example(None), ValueError, "case must be a case label"),
-        (lambda: yumi_pin.describe((), []), ValueError, "lines must be one or more Line"),
-        (lambda: yumi_pin.describe(None, []), ValueError, "axes must be joint numbers"),
-        (lambda: yumi_pin.matrix_to_rpy(np.zeros(9)), ValueError, "3x3"),
-        (lambda: yumi_pin.matrix_to_rpy(np.eye(3) + 1j), ValueError, "complex"),
-        (lambda: yumi_pin.matrix_to_rpy(np.full((3, 3), np.nan)), ValueError, "finite"),
-        (lambda: yumi_pin.format_robtarget(yumi_pin.fk(np.zeros(7)), 0.1, None), ValueError, "conf must be"),
+        (lambda: yumi_pin.arms.write_urdf("/proc/version"), ValueError, "cannot write"),
+        (lambda: yumi_pin.kinematics.srdf.write_srdf("/proc/nope/x"), ValueError, "/proc/nope"),
+        (lambda: yumi_pin.seed.paper_example(None), ValueError, "case must be a case label"),
+        (lambda: yumi_pin.geometry.describe((), []), ValueError, "lines must be one or more Line"),
+        (lambda: yumi_pin.geometry.describe(None, []), ValueError, "axes must be joint numbers"),
+        (lambda: yumi_pin.geometry.matrix_to_rpy(np.zeros(9)), ValueError, "3x3"),
+        (lambda: yumi_pin.geometry.matrix_to_rpy(np.eye(3) + 1j), ValueError, "complex"),
+        (lambda: yumi_pin.geometry.matrix_to_rpy(np.full((3, 3), np.nan)), ValueError, "finite"),
+        (
+            lambda: yumi_pin.inverse.rapid.format_robtarget(yumi_pin.fk(np.zeros(7)), 0.1, None),
+            ValueError,
+            "conf must be",
+        ),
         (lambda: yumi_pin.classify_batch(np.zeros((2, 7)), progress=1), ValueError, "progress must be"),
         (lambda: yumi_pin.ik(yumi_pin.fk(np.zeros(7)).astype(complex), 0.0), ValueError, "complex"),
         (
-            lambda: yumi_pin.format_robtarget(yumi_pin.fk(np.zeros(7)), 10**400, (0, 0, 0, 4)),
+            lambda: yumi_pin.inverse.rapid.format_robtarget(yumi_pin.fk(np.zeros(7)), 10**400, (0, 0, 0, 4)),
             ValueError,
             "finite",
         ),
-        (lambda: yumi_pin.srdf_string(samples=10**20), ValueError, "samples must be a whole number"),
         (
-            lambda: yumi_pin.singular_values(np.zeros(7), length=5e-324),
+            lambda: yumi_pin.kinematics.srdf.srdf_string(samples=10**20),
+            ValueError,
+            "samples must be a whole number",
+        ),
+        (
+            lambda: yumi_pin.kinematics.singular_values(np.zeros(7), length=5e-324),
             ValueError,
             "positive number of metres, at least 1e-09",
         ),

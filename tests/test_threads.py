@@ -9,6 +9,8 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 import yumi_pin
+import yumi_pin.errors
+import yumi_pin.seed
 from yumi_pin.arms.yumi import variant
 
 
@@ -18,14 +20,14 @@ def _work(poses: np.ndarray, arm) -> list:
         c = yumi_pin.classify(q, arm=arm)
         try:
             psi = yumi_pin.arm_angle(q, arm=arm)
-        except yumi_pin.RepresentationSingularityError:
+        except yumi_pin.errors.RepresentationSingularityError:
             psi = None
         out.append((json.dumps(c.to_dict(), sort_keys=True), yumi_pin.fk(q, arm=arm).tobytes(), psi))
     return out
 
 
 def test_four_threads_give_exactly_the_sequential_results(random_poses):
-    examples = np.array([ex.q for ex in yumi_pin.paper_examples()])
+    examples = np.array([ex.q for ex in yumi_pin.seed.paper_examples()])
     srs = variant(a=0, b=0, c=0)
     # four different workloads: singular examples, random poses, their mixture, another arm
     jobs = [

@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 
 import yumi_pin
-from yumi_pin import AlgorithmicName, Convention, Reference, RelationKind
+import yumi_pin.seed
+from yumi_pin import Convention
+from yumi_pin.vocabulary import AlgorithmicName, Reference, RelationKind
 
 
 def test_members_are_their_strings():
@@ -28,6 +30,6 @@ def test_the_api_takes_strings_or_members():
     assert yumi_pin.arm_angle(q, Convention.SEED, Reference.Y) == yumi_pin.arm_angle(q, "seed", "y")
     found = yumi_pin.algorithmic_singularities(np.zeros(7))
     assert found.names == (AlgorithmicName.SHOULDER, AlgorithmicName.WRIST) and "wrist" in found
-    c = yumi_pin.classify(yumi_pin.paper_example("A2b").q)
+    c = yumi_pin.classify(yumi_pin.seed.paper_example("A2b").q)
     assert c.relations[1].kind is RelationKind.CONCURRENT and c.relations[1].kind == "concurrent and coplanar"
     assert json.loads(json.dumps(c.to_dict()))["relations"][1]["kind"] == "concurrent and coplanar"

@@ -22,21 +22,17 @@ try:
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0+unknown"
 
-from yumi_pin.arms import IIWA, YUMI, Arm, DHRow, Joint, urdf_string, write_urdf
+from yumi_pin.arms import IIWA, YUMI, Arm
 from yumi_pin.batch import BatchClassification, PathReport, check_path, classify_batch, clearance, screen
 from yumi_pin.errors import (
     AlgorithmicSingularityError,
     ArmAngleError,
-    ArmMismatchError,
+    InputError,
     MissingExtraError,
-    RepresentationSingularityError,
-    UnknownFrameError,
+    YumiPinError,
 )
-from yumi_pin.geometry import Line, LineRelation, Plane, describe, matrix_to_rpy
 from yumi_pin.inverse import (
-    ArmAngleInterval,
     ArmAngleMap,
-    BestArmAngle,
     Escape,
     IKResult,
     IKSolution,
@@ -45,178 +41,139 @@ from yumi_pin.inverse import (
     escape,
     ik,
 )
-from yumi_pin.inverse.rapid import (
-    JointTarget,
-    RapidError,
-    RobTarget,
-    format_jointtarget,
-    format_robtarget,
-    parse_jointtarget,
-    parse_robtarget,
-)
-from yumi_pin.kinematics import (
-    URDF_PATH,
-    State,
-    build_model,
-    dimensionless_jacobian,
-    fk,
-    frame_placement,
-    frames,
-    jacobian,
-    joint_axes,
-    joint_placements,
-    load_model,
-    load_models,
-    null_space,
-    seed_screws,
-    singular_value_ratio,
-    singular_values,
-)
-from yumi_pin.kinematics.collision import self_collision
-from yumi_pin.kinematics.joints import AbbJoints, as_joint_vector, dh_frames, from_abb, to_abb, within_limits
-from yumi_pin.kinematics.model import SRDF_PATH
-from yumi_pin.kinematics.srdf import srdf_string, write_srdf
-from yumi_pin.loaders import load_robot
-from yumi_pin.redundancy import (
-    ArmAngleGeometry,
-    arm_angle,
-    arm_angle_geometry,
-    arm_angle_jacobian,
-    arm_angle_rate,
-    augmented_jacobian,
-    move_arm_angle,
-    representation_measure,
-    self_motion,
-)
-from yumi_pin.seed import UNLISTED_SINGULAR_DEG, PaperExample, TableRow, paper_example, paper_examples, tables
+from yumi_pin.kinematics import State, build_model, fk, jacobian, joint_axes
+from yumi_pin.kinematics.joints import within_limits
+from yumi_pin.redundancy import arm_angle, move_arm_angle, self_motion
 from yumi_pin.singularities import (
-    AlgorithmicSingularities,
     Classification,
-    ConfigLabel,
-    KinematicLimitation,
-    LowestRank,
-    Wrench,
     algorithmic_singularities,
-    circuits,
     classify,
     config_label,
-    jacobian_minor,
     kinematic_limitation,
-    lost_motion,
     lowest_rank,
     nearest_singular,
 )
-from yumi_pin.tolerances import ALGORITHMIC_TOL, TOL, TOL_DEG
-from yumi_pin.vocabulary import AlgorithmicName, Convention, Reference, RelationKind
+from yumi_pin.singularities.distance import SingularBracket, distance_to_singular
+from yumi_pin.tolerances import TOL
+from yumi_pin.vocabulary import Convention
 
 __all__ = [
-    "ALGORITHMIC_TOL",
     "IIWA",
-    "SRDF_PATH",
     "TOL",
-    "TOL_DEG",
-    "UNLISTED_SINGULAR_DEG",
-    "URDF_PATH",
     "YUMI",
-    "AbbJoints",
-    "AlgorithmicName",
-    "AlgorithmicSingularities",
     "AlgorithmicSingularityError",
     "Arm",
     "ArmAngleError",
-    "ArmAngleGeometry",
-    "ArmAngleInterval",
     "ArmAngleMap",
-    "ArmMismatchError",
     "BatchClassification",
-    "BestArmAngle",
     "Classification",
-    "ConfigLabel",
     "Convention",
-    "DHRow",
     "Escape",
     "IKResult",
     "IKSolution",
-    "Joint",
-    "JointTarget",
-    "KinematicLimitation",
-    "Line",
-    "LineRelation",
-    "LowestRank",
+    "InputError",
     "MissingExtraError",
-    "PaperExample",
     "PathReport",
-    "Plane",
-    "RapidError",
-    "Reference",
-    "RelationKind",
-    "RepresentationSingularityError",
-    "RobTarget",
+    "SingularBracket",
     "State",
-    "TableRow",
-    "UnknownFrameError",
-    "Wrench",
+    "YumiPinError",
     "__version__",
     "algorithmic_singularities",
     "arm_angle",
-    "arm_angle_geometry",
-    "arm_angle_jacobian",
     "arm_angle_map",
-    "arm_angle_rate",
-    "as_joint_vector",
-    "augmented_jacobian",
     "best_arm_angle",
     "build_model",
     "check_path",
-    "circuits",
     "classify",
     "classify_batch",
     "clearance",
     "config_label",
-    "describe",
-    "dh_frames",
-    "dimensionless_jacobian",
+    "distance_to_singular",
     "escape",
     "fk",
-    "format_jointtarget",
-    "format_robtarget",
-    "frame_placement",
-    "frames",
-    "from_abb",
     "ik",
     "jacobian",
-    "jacobian_minor",
     "joint_axes",
-    "joint_placements",
     "kinematic_limitation",
-    "load_model",
-    "load_models",
-    "load_robot",
-    "lost_motion",
     "lowest_rank",
-    "matrix_to_rpy",
     "move_arm_angle",
     "nearest_singular",
-    "null_space",
-    "paper_example",
-    "paper_examples",
-    "parse_jointtarget",
-    "parse_robtarget",
-    "representation_measure",
     "screen",
-    "seed_screws",
-    "self_collision",
     "self_motion",
-    "singular_value_ratio",
-    "singular_values",
-    "srdf_string",
-    "tables",
-    "to_abb",
-    "urdf_string",
     "within_limits",
-    "write_srdf",
-    "write_urdf",
 ]
+
+#: Names of yumi-pin 0.8 that live in a subpackage now (the value: where). They stay importable from
+#: here, with a DeprecationWarning that names their home; ``__all__`` is the small API above.
+MOVED: dict[str, str] = {
+    "ALGORITHMIC_TOL": "yumi_pin.tolerances",
+    "AbbJoints": "yumi_pin.kinematics.joints",
+    "AlgorithmicName": "yumi_pin.vocabulary",
+    "AlgorithmicSingularities": "yumi_pin.singularities",
+    "ArmAngleGeometry": "yumi_pin.redundancy",
+    "ArmAngleInterval": "yumi_pin.inverse",
+    "ArmMismatchError": "yumi_pin.errors",
+    "BestArmAngle": "yumi_pin.inverse",
+    "ConfigLabel": "yumi_pin.singularities",
+    "DHRow": "yumi_pin.arms",
+    "Joint": "yumi_pin.arms",
+    "JointTarget": "yumi_pin.inverse.rapid",
+    "KinematicLimitation": "yumi_pin.singularities",
+    "Line": "yumi_pin.geometry",
+    "LineRelation": "yumi_pin.geometry",
+    "LowestRank": "yumi_pin.singularities",
+    "PaperExample": "yumi_pin.seed",
+    "Plane": "yumi_pin.geometry",
+    "RapidError": "yumi_pin.inverse.rapid",
+    "Reference": "yumi_pin.vocabulary",
+    "RelationKind": "yumi_pin.vocabulary",
+    "RepresentationSingularityError": "yumi_pin.errors",
+    "RobTarget": "yumi_pin.inverse.rapid",
+    "SRDF_PATH": "yumi_pin.kinematics",
+    "TOL_DEG": "yumi_pin.tolerances",
+    "TableRow": "yumi_pin.seed",
+    "UNLISTED_SINGULAR_DEG": "yumi_pin.seed",
+    "URDF_PATH": "yumi_pin.kinematics",
+    "UnknownFrameError": "yumi_pin.errors",
+    "Wrench": "yumi_pin.singularities",
+    "arm_angle_geometry": "yumi_pin.redundancy",
+    "arm_angle_jacobian": "yumi_pin.redundancy",
+    "arm_angle_rate": "yumi_pin.redundancy",
+    "as_joint_vector": "yumi_pin.kinematics",
+    "augmented_jacobian": "yumi_pin.redundancy",
+    "circuits": "yumi_pin.singularities",
+    "describe": "yumi_pin.geometry",
+    "dh_frames": "yumi_pin.kinematics",
+    "dimensionless_jacobian": "yumi_pin.kinematics",
+    "format_jointtarget": "yumi_pin.inverse.rapid",
+    "format_robtarget": "yumi_pin.inverse.rapid",
+    "frame_placement": "yumi_pin.kinematics",
+    "frames": "yumi_pin.kinematics",
+    "from_abb": "yumi_pin.kinematics",
+    "jacobian_minor": "yumi_pin.singularities",
+    "joint_placements": "yumi_pin.kinematics",
+    "load_model": "yumi_pin.kinematics",
+    "load_models": "yumi_pin.kinematics",
+    "load_robot": "yumi_pin.loaders",
+    "lost_motion": "yumi_pin.singularities",
+    "matrix_to_rpy": "yumi_pin.geometry",
+    "null_space": "yumi_pin.kinematics",
+    "paper_example": "yumi_pin.seed",
+    "paper_examples": "yumi_pin.seed",
+    "parse_jointtarget": "yumi_pin.inverse.rapid",
+    "parse_robtarget": "yumi_pin.inverse.rapid",
+    "representation_measure": "yumi_pin.redundancy",
+    "seed_screws": "yumi_pin.kinematics",
+    "self_collision": "yumi_pin.kinematics.collision",
+    "singular_value_ratio": "yumi_pin.kinematics",
+    "singular_values": "yumi_pin.kinematics",
+    "srdf_string": "yumi_pin.kinematics.srdf",
+    "tables": "yumi_pin.seed",
+    "to_abb": "yumi_pin.kinematics",
+    "urdf_string": "yumi_pin.arms",
+    "write_srdf": "yumi_pin.kinematics.srdf",
+    "write_urdf": "yumi_pin.arms",
+}
 
 # Names of yumi-pin 0.1 that are YuMi's data; they stay importable, outside __all__, read from YUMI.
 _YUMI_DATA = {
@@ -235,6 +192,16 @@ _YUMI_DATA = {
 
 
 def __getattr__(name: str):
+    if name in MOVED:
+        import importlib
+        import warnings
+
+        warnings.warn(
+            f"yumi_pin.{name} is {MOVED[name]}.{name} now (the top level keeps the small API)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return getattr(importlib.import_module(MOVED[name]), name)
     if name == "DIMENSIONS":
         from yumi_pin.arms.yumi import DIMENSIONS
 

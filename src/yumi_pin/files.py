@@ -25,6 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
+from yumi_pin.errors import InputError
+
 __all__ = ["NAME_MAX", "PATH_MAX", "input_file", "npy_header", "output_file", "output_folder", "write_text"]
 
 #: The longest name of one file or folder (bytes), and of a whole path, most file systems allow.
@@ -70,25 +72,25 @@ def _text(path: object, what: str, prefix: str = "") -> str:
     """The path as a str, after the checks of its name alone: type, empty, NUL, encoding, length.
     ``prefix`` starts the messages that name the path ("cannot write ")."""
     if isinstance(path, bytes) or not isinstance(path, str | os.PathLike):
-        raise ValueError(f"the {what} path must be a str or os.PathLike, got {type(path).__name__}")
+        raise InputError(f"the {what} path must be a str or os.PathLike, got {type(path).__name__}")
     text = os.fspath(path)
     if not isinstance(text, str):  # an os.PathLike of bytes
-        raise ValueError(f"the {what} path must be a str or os.PathLike of str, got {type(text).__name__}")
+        raise InputError(f"the {what} path must be a str or os.PathLike of str, got {type(text).__name__}")
     if not text.strip():
-        raise ValueError(f"the {what} path is empty")
+        raise InputError(f"the {what} path is empty")
     shown = prefix + _shown(text)
     if "\x00" in text:
-        raise ValueError(f"{shown}: the path holds a NUL byte")
+        raise InputError(f"{shown}: the path holds a NUL byte")
     try:
         raw = os.fsencode(text)
     except UnicodeError as exc:
-        raise ValueError(f"{shown}: the path cannot be encoded for the file system ({exc.reason})") from None
+        raise InputError(f"{shown}: the path cannot be encoded for the file system ({exc.reason})") from None
     parts = raw.replace(os.fsencode(os.altsep or os.sep), os.fsencode(os.sep)).split(os.fsencode(os.sep))
     longest = max(len(part) for part in parts)
     if longest > NAME_MAX:
-        raise ValueError(f"{shown}: a name in the path is {longest} bytes long, over the limit of {NAME_MAX}")
+        raise InputError(f"{shown}: a name in the path is {longest} bytes long, over the limit of {NAME_MAX}")
     if len(raw) >= PATH_MAX:
-        raise ValueError(f"{shown}: the path is {len(raw)} bytes long, over the limit of {PATH_MAX - 1}")
+        raise InputError(f"{shown}: the path is {len(raw)} bytes long, over the limit of {PATH_MAX - 1}")
     return text
 
 
@@ -144,17 +146,17 @@ def input_file(path: str | os.PathLike[str], what: str = "file") -> Path:
         info = _stat(target)
     except _Unreachable as exc:
         problem = "no such file" if exc.missing else "cannot be read"
-        raise ValueError(f"{shown}: {problem} ({exc.reason})") from None
+        raise InputError(f"{shown}: {problem} ({exc.reason})") from None
     if info is None:
         if os.path.lexists(target):
-            raise ValueError(f"{shown}: is a broken symbolic link (what it points to does not exist)")
-        raise ValueError(f"{shown}: no such file")
+            raise InputError(f"{shown}: is a broken symbolic link (what it points to does not exist)")
+        raise InputError(f"{shown}: no such file")
     if stat.S_ISDIR(info.st_mode):
-        raise ValueError(f"{shown}: is a folder, not a file")
+        raise InputError(f"{shown}: is a folder, not a file")
     if not stat.S_ISREG(info.st_mode):
-        raise ValueError(f"{shown}: is not a regular file (it is {_kind(info.st_mode)})")
+        raise InputError(f"{shown}: is not a regular file (it is {_kind(info.st_mode)})")
     if not os.access(target, os.R_OK):
-        raise ValueError(f"{shown}: cannot be read (permission denied)")
+        raise InputError(f"{shown}: cannot be read (permission denied)")
     return target
 
 
@@ -165,16 +167,16 @@ def _writable_folder(folder: Path, parents: bool, shown: str) -> None:
         try:
             info = _stat(candidate)
         except _Unreachable as exc:
-            raise ValueError(f"{shown}: {exc.reason}") from None
+            raise InputError(f"{shown}: {exc.reason}") from None
         if info is None:
             continue
         if not stat.S_ISDIR(info.st_mode):
-            raise ValueError(f"{shown}: {candidate} is a file, not a folder")
+            raise InputError(f"{shown}: {candidate} is a file, not a folder")
         if not os.access(candidate, os.W_OK | os.X_OK):
-            raise ValueError(f"{shown}: folder {candidate} is not writable (permission denied)")
+            raise InputError(f"{shown}: folder {candidate} is not writable (permission denied)")
         return
     if not parents:
-        raise ValueError(f"{shown}: folder {folder} does not exist")
+        raise InputError(f"{shown}: folder {folder} does not exist")
 
 
 def output_file(path: str | os.PathLike[str], what: str = "output", *, parents: bool = False) -> Path:
@@ -191,16 +193,16 @@ def output_file(path: str | os.PathLike[str], what: str = "output", *, parents: 
     try:
         info = _stat(target)
     except _Unreachable as exc:
-        raise ValueError(f"{shown}: {exc.reason}") from None
+        raise InputError(f"{shown}: {exc.reason}") from None
     if info is not None and stat.S_ISDIR(info.st_mode):
-        raise ValueError(f"{shown}: it is a folder")
+        raise InputError(f"{shown}: it is a folder")
     if text.endswith(_SEPARATORS):
-        raise ValueError(f"{shown}: the path ends in {text[-1]!r}, so it names a folder, not a file")
+        raise InputError(f"{shown}: the path ends in {text[-1]!r}, so it names a folder, not a file")
     if info is not None:
         if stat.S_ISSOCK(info.st_mode):
-            raise ValueError(f"{shown}: it is a socket")
+            raise InputError(f"{shown}: it is a socket")
         if not os.access(target, os.W_OK):
-            raise ValueError(f"{shown}: permission denied")
+            raise InputError(f"{shown}: permission denied")
         return target
     _writable_folder(target.parent, parents, shown)
     return target
@@ -218,7 +220,7 @@ def write_text(
             target.parent.mkdir(parents=True, exist_ok=True)
         target.write_text(text, encoding="utf-8")
     except OSError as exc:
-        raise ValueError(f"cannot write {_shown(str(target))}: {exc.strerror or exc}") from None
+        raise InputError(f"cannot write {_shown(str(target))}: {exc.strerror or exc}") from None
     return target
 
 
@@ -233,16 +235,16 @@ def output_folder(path: str | os.PathLike[str], what: str = "output folder") -> 
     try:
         info = _stat(target)
     except _Unreachable as exc:
-        raise ValueError(f"cannot create {shown}: {exc.reason}") from None
+        raise InputError(f"cannot create {shown}: {exc.reason}") from None
     if info is None:
         _writable_folder(target.parent, True, f"cannot create {shown}")
         return target
     if stat.S_ISREG(info.st_mode):
-        raise ValueError(f"{shown} is a file, not a folder")
+        raise InputError(f"{shown} is a file, not a folder")
     if not stat.S_ISDIR(info.st_mode):
-        raise ValueError(f"{shown} exists and is not a folder (it is {_kind(info.st_mode)})")
+        raise InputError(f"{shown} exists and is not a folder (it is {_kind(info.st_mode)})")
     if not os.access(target, os.W_OK | os.X_OK):
-        raise ValueError(f"cannot write into {shown}: permission denied")
+        raise InputError(f"cannot write into {shown}: permission denied")
     return target
 
 
@@ -270,21 +272,21 @@ def _read_header(target: Path, bad: str) -> tuple[tuple[int, ...], np.dtype, int
     with target.open("rb") as fh:
         size = os.fstat(fh.fileno()).st_size
         if size == 0:
-            raise ValueError(f"{bad} (the file is empty)")
+            raise InputError(f"{bad} (the file is empty)")
         if fh.read(4) == b"PK\x03\x04":
-            raise ValueError(f"{bad} (a zip archive, an .npz perhaps: save one array with numpy.save)")
+            raise InputError(f"{bad} (a zip archive, an .npz perhaps: save one array with numpy.save)")
         fh.seek(0)
         try:
             version = np.lib.format.read_magic(fh)
             read = _header_reader(version)
             if read is None:
-                raise ValueError(f"format version {version[0]}.{version[1]} is not one numpy reads")
+                raise InputError(f"format version {version[0]}.{version[1]} is not one numpy reads")
             with warnings.catch_warnings():  # a header written by Python 2: read all the same
                 warnings.simplefilter("ignore")
                 shape, _, dtype = read(fh)
         except _HEADER_ERRORS as exc:
             reason = "cannot parse the header" if isinstance(exc, tokenize.TokenError) else _brief(exc)
-            raise ValueError(f"{bad} ({reason})") from None
+            raise InputError(f"{bad} ({reason})") from None
         return shape, dtype, fh.tell(), size
 
 
@@ -301,14 +303,14 @@ def npy_header(path: str | os.PathLike[str]) -> tuple[tuple[int, ...], np.dtype]
     try:
         shape, dtype, offset, size = _read_header(target, bad)
     except OSError as exc:
-        raise ValueError(f"{shown}: cannot be read ({exc.strerror or exc})") from None
+        raise InputError(f"{shown}: cannot be read ({exc.strerror or exc})") from None
     if dtype.hasobject:
-        raise ValueError(f"{shown}: the array holds Python objects ({dtype}), which are not read")
+        raise InputError(f"{shown}: the array holds Python objects ({dtype}), which are not read")
     if any(n < 0 for n in shape):
-        raise ValueError(f"{bad} (the header gives the shape {shape})")
+        raise InputError(f"{bad} (the header gives the shape {shape})")
     values, have = math.prod(shape), size - offset
     if values * dtype.itemsize > have:
-        raise ValueError(
+        raise InputError(
             f"{shown}: the header claims {values} values but the file holds {have} bytes "
             f"({dtype}, {dtype.itemsize} bytes a value): the file is cut short or not a .npy array"
         )

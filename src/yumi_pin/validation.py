@@ -10,6 +10,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
+from yumi_pin.errors import InputError
 from yumi_pin.tolerances import MAX_TOL, TOL
 
 __all__ = [
@@ -57,16 +58,16 @@ def real_array(value: object, name: str, what: str = "real numbers (radians)") -
     naming the dtype for anything else (a ragged list, complex, bool, object, string, timedelta or
     datetime values)."""
     if value is None:
-        raise ValueError(f"{name} must be {what}, got None")
+        raise InputError(f"{name} must be {what}, got None")
     if isinstance(value, str | bytes):
-        raise ValueError(f"{name} must be {what}, got the text {_shown(value)}")
+        raise InputError(f"{name} must be {what}, got the text {_shown(value)}")
     try:
         arr = np.asarray(value)
     except (TypeError, ValueError):  # a ragged nesting
-        raise ValueError(f"{name} must be an array of numbers, not a ragged list ({what})") from None
+        raise InputError(f"{name} must be an array of numbers, not a ragged list ({what})") from None
     if arr.dtype.kind not in _REAL_KINDS:
         kind = _KIND_NAMES.get(arr.dtype.kind, "values")
-        raise ValueError(f"{name} must be {what}, got {kind} (dtype {arr.dtype})")
+        raise InputError(f"{name} must be {what}, got {kind} (dtype {arr.dtype})")
     return arr.astype(float)
 
 
@@ -76,7 +77,7 @@ def bounded_joints(arr: np.ndarray, where) -> None:
     big = np.abs(arr) > MAX_JOINT
     if big.any():
         ix = tuple(int(i) for i in np.argwhere(big)[0])
-        raise ValueError(
+        raise InputError(
             f"a pose must be joint values within +-{MAX_JOINT:g} rad (beyond, a float no longer resolves "
             f"an angle to 1e-10 rad: wrap them into [-pi, pi)), got {where(ix)}={float(arr[ix])}"
         )
@@ -88,11 +89,11 @@ def joint_vector(q: ArrayLike, nq: int) -> np.ndarray:
     arr = real_array(q, "a pose", f"{nq} numbers (real joint values in radians)")
     if arr.shape != (nq,):
         got = f"{arr.size} values" if arr.ndim == 1 else f"an array of shape {arr.shape}"
-        raise ValueError(f"a pose must be {nq} joint values (q1..q{nq}), got {got}")
+        raise InputError(f"a pose must be {nq} joint values (q1..q{nq}), got {got}")
     bad = ~np.isfinite(arr)
     if bad.any():
         which = ", ".join(f"q{i + 1}={arr[i]}" for i in np.flatnonzero(bad))
-        raise ValueError(f"a pose must be {nq} finite numbers, got {which}")
+        raise InputError(f"a pose must be {nq} finite numbers, got {which}")
     bounded_joints(arr, lambda ix: f"q{ix[0] + 1}")
     return arr
 
@@ -102,13 +103,13 @@ def joint_stack(q: ArrayLike, nq: int) -> np.ndarray:
     checks one pose; the error names the first bad row (0-based) and joint."""
     arr = real_array(q, "a stack of poses", f"an (N, {nq}) array of numbers (real joint values in radians)")
     if arr.ndim != 2 or arr.shape[1] != nq:
-        raise ValueError(
+        raise InputError(
             f"a stack of poses must be an (N, {nq}) array (one row q1..q{nq} per pose), got shape {arr.shape}"
         )
     bad = ~np.isfinite(arr)
     if bad.any():
         row, col = np.argwhere(bad)[0]
-        raise ValueError(
+        raise InputError(
             f"pose {row} (0-based) is not finite: q{col + 1}={arr[row, col]} "
             f"({int(bad.any(axis=1).sum())} such rows)"
         )
@@ -122,10 +123,10 @@ def direction(value: ArrayLike, name: str = "a direction") -> np.ndarray:
     vector (squaring first would underflow to 0 or overflow to inf)."""
     v = real_array(value, name, "3 real numbers")
     if v.shape != (3,) or not np.all(np.isfinite(v)):
-        raise ValueError(f"{name} must be 3 finite numbers, got {_shown(value)}")
+        raise InputError(f"{name} must be 3 finite numbers, got {_shown(value)}")
     scale = float(np.max(np.abs(v)))
     if scale == 0.0:
-        raise ValueError(f"{name} must not be the zero vector")
+        raise InputError(f"{name} must not be the zero vector")
     v = v / scale
     return v / np.linalg.norm(v)
 
@@ -158,7 +159,7 @@ def finite(value: object, name: str, unit: str) -> float:
     """``value`` as a finite float; ``ValueError`` naming ``name`` (and its ``unit``) otherwise."""
     number = _number(value)
     if not math.isfinite(number):
-        raise ValueError(f"{name} must be a finite number of {unit}, got {_shown(value)}")
+        raise InputError(f"{name} must be a finite number of {unit}, got {_shown(value)}")
     return number
 
 
@@ -166,7 +167,7 @@ def non_negative(value: object, name: str, unit: str) -> float:
     """``value`` as a finite float >= 0; ``ValueError`` naming ``name`` (and its ``unit``) otherwise."""
     number = _number(value)
     if not (math.isfinite(number) and number >= 0):
-        raise ValueError(f"{name} must be a non-negative number of {unit}, got {_shown(value)}")
+        raise InputError(f"{name} must be a non-negative number of {unit}, got {_shown(value)}")
     return number + 0.0  # -0 is 0
 
 
@@ -174,7 +175,7 @@ def positive(value: object, name: str, unit: str) -> float:
     """``value`` as a finite float > 0; ``ValueError`` naming ``name`` (and its ``unit``) otherwise."""
     number = _number(value)
     if not (math.isfinite(number) and number > 0):
-        raise ValueError(f"{name} must be a positive number of {unit}, got {_shown(value)}")
+        raise InputError(f"{name} must be a positive number of {unit}, got {_shown(value)}")
     return number
 
 
@@ -183,7 +184,7 @@ def at_least(value: object, floor: float, name: str, unit: str) -> float:
     in bounded time); ``ValueError`` naming ``name``, ``unit`` and the floor otherwise."""
     number = _number(value)
     if not (math.isfinite(number) and number >= floor):
-        raise ValueError(f"{name} must be a finite number of at least {floor:g} {unit}, got {_shown(value)}")
+        raise InputError(f"{name} must be a finite number of at least {floor:g} {unit}, got {_shown(value)}")
     return number
 
 
@@ -192,14 +193,14 @@ def relative(value: object, name: str = "rtol") -> float:
     of the largest singular value or of a length; ``ValueError`` naming ``name`` otherwise."""
     number = _number(value)
     if not (math.isfinite(number) and 0 <= number < 1):
-        raise ValueError(f"{name} must be a relative tolerance from 0 up to 1, got {_shown(value)}")
+        raise InputError(f"{name} must be a relative tolerance from 0 up to 1, got {_shown(value)}")
     return number
 
 
 def callback(value: object, name: str = "progress"):
     """``value``: None, or something to call (a progress callback); ``ValueError`` naming ``name``."""
     if value is not None and not callable(value):
-        raise ValueError(f"{name} must be None or a function to call, got {_shown(value)}")
+        raise InputError(f"{name} must be None or a function to call, got {_shown(value)}")
     return value
 
 
@@ -208,9 +209,9 @@ def rotation(value: object, name: str = "rotation") -> np.ndarray:
     ``ValueError`` naming ``name`` and what is wrong otherwise."""
     r = real_array(value, name, "a 3x3 matrix of real numbers")
     if r.shape != (3, 3) or not np.all(np.isfinite(r)):
-        raise ValueError(f"{name} must be a finite 3x3 matrix, got shape {r.shape}")
+        raise InputError(f"{name} must be a finite 3x3 matrix, got shape {r.shape}")
     if not (np.allclose(r.T @ r, np.eye(3), atol=1e-6) and np.linalg.det(r) > 0):
-        raise ValueError(f"{name} is not a rotation matrix (orthonormal within 1e-6, determinant +1)")
+        raise InputError(f"{name} is not a rotation matrix (orthonormal within 1e-6, determinant +1)")
     return r
 
 
@@ -219,22 +220,22 @@ def whole(value: object, name: str, low: int, high: int) -> int:
     with a fraction); ``ValueError`` naming ``name`` and the range otherwise."""
     if isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer):
         if not (isinstance(value, float) and value.is_integer()):
-            raise ValueError(f"{name} must be a whole number from {low} to {high}, got {_shown(value)}")
+            raise InputError(f"{name} must be a whole number from {low} to {high}, got {_shown(value)}")
     number = int(value)
     if not low <= number <= high:
-        raise ValueError(f"{name} must be a whole number from {low} to {high}, got {_shown(value)}")
+        raise InputError(f"{name} must be a whole number from {low} to {high}, got {_shown(value)}")
     return number
 
 
 def tolerance(tol: float | None = None, tol_deg: float | None = None) -> float:
     """The classification tolerance (rad) from ``tol`` (rad) or ``tol_deg`` (deg); default :data:`TOL`."""
     if tol is not None and tol_deg is not None:
-        raise ValueError("give tol (radians) or tol_deg (degrees), not both")
+        raise InputError("give tol (radians) or tol_deg (degrees), not both")
     if tol_deg is not None:
         value = math.radians(non_negative(tol_deg, "tol_deg", "degrees"))
     else:
         value = TOL if tol is None else non_negative(tol, "tol", "radians")
     if value > MAX_TOL:
         given = f"tol_deg={tol_deg!r}" if tol_deg is not None else f"tol={tol!r}"
-        raise ValueError(f"the tolerance must be at most {MAX_TOL:.6g} rad (180 deg), got {given}")
+        raise InputError(f"the tolerance must be at most {MAX_TOL:.6g} rad (180 deg), got {given}")
     return value

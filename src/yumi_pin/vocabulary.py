@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from enum import Enum
 
+from yumi_pin.errors import InputError
+
 __all__ = ["AlgorithmicName", "Convention", "Reference", "RelationKind", "Vocabulary"]
 
 
@@ -32,7 +34,7 @@ class Vocabulary(str, Enum):
             return cls(value)
         except ValueError:
             choices = ", ".join(repr(m.value) for m in cls)
-            raise ValueError(f"unknown {what} {value!r}; use one of {choices}") from None
+            raise InputError(f"unknown {what} {value!r}; use one of {choices}") from None
 
     @property
     def text(self) -> str:

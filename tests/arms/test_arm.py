@@ -11,8 +11,11 @@ import pinocchio as pin
 import pytest
 
 import yumi_pin
-from yumi_pin import YUMI, Arm, DHRow
-from yumi_pin.arms import ArmAngleSpec, CoincidentAxes, resolve
+import yumi_pin.arms
+import yumi_pin.kinematics
+import yumi_pin.redundancy
+from yumi_pin import YUMI, Arm
+from yumi_pin.arms import ArmAngleSpec, CoincidentAxes, DHRow, resolve
 from yumi_pin.arms.yumi import DIMENSIONS, table1, variant
 
 
@@ -109,7 +112,9 @@ def test_yumi_holds_its_choices_as_data():
 def test_from_dh_matches_an_independent_dh_product(srs, rng):
     for q in rng.uniform(-math.pi, math.pi, size=(100, 7)):
         expected = independent_dh_product(SRS_ROWS, q)
-        np.testing.assert_allclose(yumi_pin.frames(q, arm=srs), np.array(expected), rtol=0, atol=1e-12)
+        np.testing.assert_allclose(
+            yumi_pin.kinematics.frames(q, arm=srs), np.array(expected), rtol=0, atol=1e-12
+        )
         np.testing.assert_allclose(yumi_pin.fk(q, arm=srs), expected[-1], rtol=0, atol=1e-12)
         np.testing.assert_allclose(
             yumi_pin.jacobian(q, arm=srs), screw_jacobian(expected), rtol=0, atol=1e-12
@@ -153,7 +158,7 @@ def test_classification_of_the_variant_finds_the_rank_drop(srs, rng):
 def test_the_variant_has_its_own_arm_angle_and_labels(srs):
     q = np.radians([10.0, -40, 30, -60, 50, 60, 70])
     assert yumi_pin.arm_angle(q, arm=srs) != pytest.approx(yumi_pin.arm_angle(q))
-    g = yumi_pin.arm_angle_geometry(q, arm=srs)
+    g = yumi_pin.redundancy.arm_angle_geometry(q, arm=srs)
     np.testing.assert_allclose(g.shoulder, [0, 0, DIMENSIONS.d], atol=1e-15)
     assert yumi_pin.config_label(q, arm=srs).q2 == -1
     assert list(yumi_pin.algorithmic_singularities(np.zeros(7), arm=srs)) == ["shoulder", "wrist"]
@@ -169,7 +174,7 @@ def test_an_arm_without_choices_says_so():
         yumi_pin.config_label(q, arm=bare)
     found = yumi_pin.classify(np.zeros(7), arm=bare)
     assert found.singular and found.listed is None
-    assert '<link name="wcp"' not in yumi_pin.urdf_string(bare)
+    assert '<link name="wcp"' not in yumi_pin.arms.urdf_string(bare)
 
 
 @pytest.mark.parametrize(
@@ -204,7 +209,8 @@ def test_frame_aliases_cannot_shadow_a_frame():
         dataclasses.replace(YUMI, frame_aliases=(("elbow", 99),))
     arm = dataclasses.replace(YUMI, name="aliased", frame_aliases=(("elbow", 4), ("seed_F4", 3)))
     np.testing.assert_array_equal(
-        yumi_pin.frame_placement(np.zeros(7), "elbow", arm=arm), yumi_pin.frame_placement(np.zeros(7), "F4")
+        yumi_pin.kinematics.frame_placement(np.zeros(7), "elbow", arm=arm),
+        yumi_pin.kinematics.frame_placement(np.zeros(7), "F4"),
     )
 
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from yumi_pin import YUMI, RelationKind
+from yumi_pin import YUMI
 from yumi_pin.arms import Case, CaseCatalogue
+from yumi_pin.vocabulary import RelationKind
 
 HEADER = "case,category,circuits,kinds,twin,source\n"
 

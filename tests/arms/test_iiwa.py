@@ -10,8 +10,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from yumi_pin import IIWA, arm_angle, classify, urdf_string
-from yumi_pin.arms import ARMS, resolve
+from yumi_pin import IIWA, arm_angle, classify
+from yumi_pin.arms import ARMS, resolve, urdf_string
 from yumi_pin.arms.iiwa import ALPHA_DEG, D
 from yumi_pin.geometry import describe
 from yumi_pin.kinematics import as_state

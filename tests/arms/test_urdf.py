@@ -12,7 +12,9 @@ import pinocchio as pin
 import pytest
 import yourdfpy
 
-from yumi_pin import URDF_PATH, YUMI, dh_frames, urdf_string, write_urdf
+from yumi_pin import YUMI
+from yumi_pin.arms import urdf_string, write_urdf
+from yumi_pin.kinematics import URDF_PATH, dh_frames
 
 COMMITTED = Path(__file__).resolve().parents[2] / "urdf" / "yumi_single_arm.urdf"
 DH_TABLE, JOINTS, JOINT_NAMES, LINK_NAMES = YUMI.dh, YUMI.joints, YUMI.joint_names, YUMI.link_names

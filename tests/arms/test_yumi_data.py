@@ -10,9 +10,10 @@ import numpy as np
 import pytest
 
 import yumi_pin
-from yumi_pin import YUMI, dh_frames
+from yumi_pin import YUMI
 from yumi_pin.arms import dh_head, dh_tail, dh_transform, exact_cos_sin
 from yumi_pin.arms.yumi import DIMENSIONS, SEED_TO_ABB_AXIS
+from yumi_pin.kinematics import dh_frames
 
 SRC = Path(yumi_pin.__file__).parent
 YUMI_DATA = SRC / "arms" / "yumi"
@@ -135,8 +136,9 @@ def test_half_a_millimetre_off_moves_examples_out_of_their_cases(symbol, delta_m
     # (every example is in its case with the arm as it is: tests/seed/test_tables.py)
     import dataclasses
 
-    from yumi_pin import classify, paper_examples
+    from yumi_pin import classify
     from yumi_pin.arms.yumi import table1
+    from yumi_pin.seed import paper_examples
 
     dims = dataclasses.replace(DIMENSIONS, **{symbol: getattr(DIMENSIONS, symbol) + delta_mm / 1000})
     arm = dataclasses.replace(YUMI, name="changed", dh=table1(dims))
@@ -148,8 +150,9 @@ def test_half_a_millimetre_off_moves_examples_out_of_their_cases(symbol, delta_m
 def test_half_a_millimetre_less_b_keeps_the_cases_but_not_the_ratios():
     import dataclasses
 
-    from yumi_pin import paper_examples, singular_value_ratio
     from yumi_pin.arms.yumi import table1
+    from yumi_pin.kinematics import singular_value_ratio
+    from yumi_pin.seed import paper_examples
 
     dims = dataclasses.replace(DIMENSIONS, b=DIMENSIONS.b - 0.0005)
     arm = dataclasses.replace(YUMI, name="changed", dh=table1(dims))

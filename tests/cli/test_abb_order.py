@@ -18,9 +18,11 @@ from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
 from conftest import option_lists, run_main, warnings_only
-from yumi_pin import YUMI, from_abb, parse_jointtarget, to_abb
+from yumi_pin import YUMI
 from yumi_pin.cli import main
 from yumi_pin.cli.app import build_parser
+from yumi_pin.inverse.rapid import parse_jointtarget
+from yumi_pin.kinematics import from_abb, to_abb
 
 ABB = ("rax_1", "rax_2", "rax_3", "rax_4", "rax_5", "rax_6", "eax_a")
 #: The seed's A2b example (deg, q1..q7), and the same pose in ABB's order (axes 1..6, eax_a).

@@ -11,7 +11,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from conftest import option_lists
-from yumi_pin import IIWA, urdf_string
+from yumi_pin import IIWA
+from yumi_pin.arms import urdf_string
 from yumi_pin.cli import main
 from yumi_pin.kinematics.model import urdf_path
 

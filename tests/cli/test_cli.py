@@ -13,18 +13,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from yumi_pin import (
-    algorithmic_singularities,
-    arm_angle,
-    classify,
-    config_label,
-    fk,
-    kinematic_limitation,
-    paper_examples,
-    urdf_string,
-)
+from yumi_pin import algorithmic_singularities, arm_angle, classify, config_label, fk, kinematic_limitation
+from yumi_pin.arms import urdf_string
 from yumi_pin.cli import main
-from yumi_pin.seed import UNLISTED_SINGULAR_DEG
+from yumi_pin.seed import UNLISTED_SINGULAR_DEG, paper_examples
 
 
 def run(capsys, *argv: str) -> tuple[int, str, str]:

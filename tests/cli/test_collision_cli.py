@@ -9,9 +9,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from conftest import option_lists, run_main
-from yumi_pin import YUMI, self_collision
+from yumi_pin import YUMI
 from yumi_pin.cli import main
-from yumi_pin.kinematics.collision import checked_pairs
+from yumi_pin.kinematics.collision import checked_pairs, self_collision
 
 FOLDED = ["0", "-130", "165", "70", "0", "0", "0"]  # seed order: the forearm down on the column
 

@@ -15,6 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin
+import yumi_pin.kinematics
 from conftest import run_main
 from yumi_pin.cli import poses
 
@@ -253,9 +254,9 @@ def test_old_mac_line_ends_are_lines_too(tmp_path):
 
 def test_load_model_says_the_file_does_not_exist(tmp_path, capfd):
     with pytest.raises(ValueError, match=r"nope\.urdf: no such file$"):
-        yumi_pin.load_model(str(tmp_path / "nope.urdf"))
+        yumi_pin.kinematics.load_model(str(tmp_path / "nope.urdf"))
     with pytest.raises(ValueError, match="is a folder, not a file"):
-        yumi_pin.load_model(tmp_path)
+        yumi_pin.kinematics.load_model(tmp_path)
     assert "does not exist" not in capfd.readouterr().err  # Pinocchio never got to say it
 
 

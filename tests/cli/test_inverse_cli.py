@@ -13,10 +13,11 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from conftest import run_main, warnings_only
-from yumi_pin import arm_angle, config_label, fk, matrix_to_rpy, parse_jointtarget, parse_robtarget
+from yumi_pin import arm_angle, config_label, fk
 from yumi_pin.cli import main
-from yumi_pin.geometry import matrix_to_quaternion
+from yumi_pin.geometry import matrix_to_quaternion, matrix_to_rpy
 from yumi_pin.inverse import IKSolution
+from yumi_pin.inverse.rapid import parse_jointtarget, parse_robtarget
 
 # A pose with 4 solutions within the joint limits and 10 without at its arm angle (RobotStudio's).
 Q_DEG = (-16.6, -8.1, -93.2, 79.1, 175.8, 37.8, 199.8)

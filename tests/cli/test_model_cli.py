@@ -10,9 +10,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from conftest import option_lists, run_main
-from yumi_pin import IIWA, YUMI, srdf_string
+from yumi_pin import IIWA, YUMI
 from yumi_pin.cli import main
 from yumi_pin.kinematics.model import srdf_path, urdf_path
+from yumi_pin.kinematics.srdf import srdf_string
 
 
 def run(capsys, *argv: str) -> tuple[int, str, str]:

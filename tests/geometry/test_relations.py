@@ -5,8 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from yumi_pin import Line, describe
-from yumi_pin.geometry import transversals
+from yumi_pin.geometry import Line, describe, transversals
 
 
 def line(d, p) -> Line:
@@ -68,7 +67,8 @@ def test_regulus_transversals_meet_all_four_lines():
 
 @pytest.mark.parametrize("case", ["A3b", "B3b", "B3c"])
 def test_the_seeds_reguli_come_with_transversals(case):
-    from yumi_pin import classify, joint_axes, paper_example
+    from yumi_pin import classify, joint_axes
+    from yumi_pin.seed import paper_example
 
     c = classify(paper_example(case).q)
     reguli = [r for r in c.relations if r.kind == "belong to a regulus"]

@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 
 import yumi_pin
+import yumi_pin.seed
 from yumi_pin.inverse.avoidance import ESCAPE_CLEARANCE
 
-TABLES = [e for e in yumi_pin.paper_examples() if e.category in ("A", "B")]
+TABLES = [e for e in yumi_pin.seed.paper_examples() if e.category in ("A", "B")]
 #: The seed: "the only end-effector poses that cannot be reached in a joint position that does not
 #: correspond to a kinematic singularity" have two of q2 = 0, q4 = -90 deg, q6 = 0.
 TWO_OF_THREE = {"A1a", "A1b", "B1a", "B1b"}
@@ -55,7 +56,7 @@ def test_the_seed_s_self_motions_escape_the_others(escapes, case):
 def test_b4c_the_5_7_counter_rotation_stays_within_5_deg():
     """Found here: along the whole 5-7 counter-rotation B4c stays within about 4 deg of the singular
     set, so at the default 5 deg clearance only the arm angle escapes it."""
-    example = yumi_pin.paper_example("B4c")
+    example = yumi_pin.seed.paper_example("B4c")
     out = yumi_pin.escape(example.q)
     assert out.attempts["5-7 self-motion"] is None and out.motion == "arm angle"
 
@@ -81,7 +82,7 @@ def test_a_pose_already_clear_stays():
 def test_category_c_is_left_by_another_solution():
     """The seed: category C is generally left by the arm angle. Its example's self-motion is a
     closed loop a fraction of a degree across, so the arm angle cannot take it 5 deg away."""
-    c = yumi_pin.paper_example("C")
+    c = yumi_pin.seed.paper_example("C")
     out = yumi_pin.escape(c.q)
     assert out.attempts["arm angle"] is None
     assert out.escaped and out.motion == "another solution"

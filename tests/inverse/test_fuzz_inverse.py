@@ -12,6 +12,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin
+import yumi_pin.errors
+import yumi_pin.redundancy
 from test_fuzz_api import anything
 
 # derandomize: the same examples every run, so CI cannot land or fail on luck
@@ -65,7 +67,7 @@ def test_ik_on_any_rigid_pose(rpy, xyz, psi, limits):
         warnings.simplefilter("error")
         try:
             result = yumi_pin.ik(pose, psi, within_limits=limits)
-        except yumi_pin.RepresentationSingularityError:
+        except yumi_pin.errors.RepresentationSingularityError:
             return
     _exact(result, pose)
     if not len(result):
@@ -79,10 +81,10 @@ def test_ik_gives_back_any_joints(q, psi, convention):
     pose = yumi_pin.fk(q)
     try:
         psi = yumi_pin.arm_angle(q, convention)
-        yumi_pin.arm_angle_jacobian(q, convention)
+        yumi_pin.redundancy.arm_angle_jacobian(q, convention)
     except yumi_pin.ArmAngleError:
         return
-    g = yumi_pin.arm_angle_geometry(q)
+    g = yumi_pin.redundancy.arm_angle_geometry(q)
     if convention == "seed" and abs(g.h4 @ g.reference) < 1e-3:
         return  # the seed's angle jumps where h4 . e_r = 0 (docs/ik.md): q sits on the jump
     result = yumi_pin.ik(pose, psi, convention, within_limits=False)

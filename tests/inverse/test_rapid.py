@@ -13,6 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin
+import yumi_pin.singularities
 from yumi_pin.errors import YumiPinError
 from yumi_pin.geometry import matrix_to_quaternion
 from yumi_pin.inverse.rapid import (
@@ -276,7 +277,7 @@ def test_cfx_covers_all_eight_labels_once():
 def test_cfx_boundary_counts_as_plus():
     assert robtarget_conf(some_pose(), (0, 0, 0))[3] == 0
     assert robtarget_conf(some_pose(), (0, -1, 0))[3] == 2
-    assert robtarget_conf(some_pose(), yumi_pin.ConfigLabel(-1, 0, -1))[3] == 5
+    assert robtarget_conf(some_pose(), yumi_pin.singularities.ConfigLabel(-1, 0, -1))[3] == 5
 
 
 def test_conf_of_a_real_solution():

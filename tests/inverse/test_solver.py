@@ -12,6 +12,8 @@ import pinocchio as pin
 import pytest
 
 import yumi_pin
+import yumi_pin.arms
+import yumi_pin.singularities
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.inverse.search import wrap
 
@@ -176,7 +178,7 @@ def test_an_arm_angle_the_pose_cannot_take_names_the_nearest(published_pose):
     # with a configuration: the nearest arm angle of that configuration
     label = (-1, 1, 1)
     only = yumi_pin.ik(pose, psi, config=label)
-    assert len(only) == 0 and str(yumi_pin.ConfigLabel(*label)) in only.reason
+    assert len(only) == 0 and str(yumi_pin.singularities.ConfigLabel(*label)) in only.reason
     assert any(tuple(s.config) == label for s in yumi_pin.ik(pose, only.nearest_arm_angle))
 
 
@@ -268,7 +270,7 @@ def test_another_arm_an_srs_variant():
 def test_an_arm_of_another_kind_is_refused():
     six = yumi_pin.Arm.from_dh(
         "six",
-        [yumi_pin.DHRow(i, 0.0, 0.1, 0.05, math.pi / 2) for i in range(1, 7)],
+        [yumi_pin.arms.DHRow(i, 0.0, 0.1, 0.05, math.pi / 2) for i in range(1, 7)],
         lower=[-3.0] * 6,
         upper=[3.0] * 6,
     )

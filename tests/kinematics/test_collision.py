@@ -14,10 +14,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin
-from yumi_pin import IIWA, SRDF_PATH, YUMI, paper_examples, self_collision, srdf_string, within_limits
-from yumi_pin.kinematics import arm_model
-from yumi_pin.kinematics.collision import collision_model, disabled_pairs, link_pairs
-from yumi_pin.kinematics.srdf import REFERENCE, read_disabled_pairs, write_srdf
+import yumi_pin.kinematics
+from yumi_pin import IIWA, YUMI, within_limits
+from yumi_pin.kinematics import SRDF_PATH, arm_model
+from yumi_pin.kinematics.collision import collision_model, disabled_pairs, link_pairs, self_collision
+from yumi_pin.kinematics.srdf import REFERENCE, read_disabled_pairs, srdf_string, write_srdf
+from yumi_pin.seed import paper_examples
 
 URDF_DIR = Path(__file__).resolve().parents[2] / "urdf"
 ARMS = [YUMI, IIWA]
@@ -36,7 +38,7 @@ def test_srdf_path_is_a_str_naming_the_committed_file():
 @pytest.mark.parametrize("arm", ARMS, ids=lambda a: a.name)
 def test_pinocchio_reads_the_srdf(arm):
     srdf = str(yumi_pin.kinematics.model.srdf_path(arm))
-    model, collision, _ = yumi_pin.load_models(arm=arm)
+    model, collision, _ = yumi_pin.kinematics.load_models(arm=arm)
     collision.addAllCollisionPairs()
     everything = len(collision.collisionPairs)
     pin.removeCollisionPairs(model, collision, srdf)
@@ -56,7 +58,9 @@ def test_pinocchio_reads_the_srdf(arm):
 def test_the_reference_posture_is_regular_within_the_limits_and_free(arm):
     q = np.array(arm.reference_posture)
     assert within_limits(q, arm=arm)
-    assert yumi_pin.singular_value_ratio(q, arm=arm) > 0.1  # the median over random poses is about 0.05
+    assert (
+        yumi_pin.kinematics.singular_value_ratio(q, arm=arm) > 0.1
+    )  # the median over random poses is about 0.05
     assert self_collision(q, arm=arm) == ()
 
 

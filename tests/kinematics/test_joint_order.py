@@ -12,10 +12,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import yumi_pin
+import yumi_pin.errors
+import yumi_pin.kinematics
 from test_fuzz_api import anything
-from yumi_pin import IIWA, YUMI, AbbJoints, Arm, State, from_abb, to_abb
+from yumi_pin import IIWA, YUMI, Arm, State
 from yumi_pin.inverse.rapid import format_jointtarget, parse_jointtarget
-from yumi_pin.kinematics.joints import abb_axis_names, from_abb_order, to_abb_order
+from yumi_pin.kinematics import from_abb, to_abb
+from yumi_pin.kinematics.joints import AbbJoints, abb_axis_names, from_abb_order, to_abb_order
 
 FUZZ = settings(
     max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
@@ -44,7 +47,7 @@ def test_yumi_in_abb_order_by_hand():
     found = to_abb(q)
     assert isinstance(found, AbbJoints) and found.eax_a == eax_a
     np.testing.assert_array_equal(from_abb(*found), q)
-    assert yumi_pin.from_abb is from_abb and "to_abb" in yumi_pin.__all__
+    assert yumi_pin.kinematics.from_abb is from_abb and "to_abb" in yumi_pin.__all__
 
 
 def test_the_same_permutation_as_a_rapid_jointtarget(random_poses):
@@ -79,7 +82,7 @@ def test_a_state_and_python_numbers():
     assert math.degrees(eax_a) == pytest.approx(30)
     q = from_abb([0, 1, 2, 3, 4, 5], 6)  # lists and ints are numbers too
     assert q.dtype == float and q.tolist() == [0, 1, 6, 2, 3, 4, 5]
-    with pytest.raises(yumi_pin.ArmMismatchError):
+    with pytest.raises(yumi_pin.errors.ArmMismatchError):
         to_abb(state, arm=IIWA)
 
 

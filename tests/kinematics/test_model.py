@@ -6,19 +6,16 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from yumi_pin import (
-    YUMI,
+from yumi_pin import YUMI, fk, jacobian, within_limits
+from yumi_pin.geometry import matrix_to_rpy
+from yumi_pin.kinematics import (
     as_joint_vector,
     dh_frames,
-    fk,
     frame_placement,
     frames,
-    jacobian,
     joint_placements,
     load_model,
     load_models,
-    matrix_to_rpy,
-    within_limits,
 )
 
 

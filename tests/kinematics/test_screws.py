@@ -5,16 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from yumi_pin import (
-    YUMI,
-    dh_frames,
-    jacobian,
-    joint_axes,
-    paper_examples,
-    seed_screws,
-    singular_value_ratio,
-    singular_values,
-)
+from yumi_pin import YUMI, jacobian, joint_axes
+from yumi_pin.kinematics import dh_frames, seed_screws, singular_value_ratio, singular_values
+from yumi_pin.seed import paper_examples
 
 
 def test_seed_screws_equal_pinocchio_at_1000_poses(random_poses):

@@ -6,6 +6,8 @@ import numpy as np
 import pytest
 
 import yumi_pin as y
+import yumi_pin.errors
+import yumi_pin.kinematics
 from yumi_pin import YUMI, Arm
 from yumi_pin.kinematics.stacked import joint_stack, stacked_screws
 
@@ -21,11 +23,11 @@ def stack(random_poses):
 
 
 def test_fk_and_frames(stack):
-    fk, frames = y.fk(stack), y.frames(stack)
+    fk, frames = y.fk(stack), yumi_pin.kinematics.frames(stack)
     assert fk.shape == (60, 4, 4) and frames.shape == (60, 8, 4, 4)
     for i, q in enumerate(stack):
         np.testing.assert_allclose(fk[i], y.fk(q), rtol=0, atol=1e-12)
-        np.testing.assert_allclose(frames[i], y.frames(q), rtol=0, atol=1e-12)
+        np.testing.assert_allclose(frames[i], yumi_pin.kinematics.frames(q), rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize(
@@ -64,7 +66,7 @@ def test_arm_angle(stack, convention, reference):
     for i, q in enumerate(stack):
         try:
             expected = y.arm_angle(q, convention, reference)
-        except y.RepresentationSingularityError:
+        except yumi_pin.errors.RepresentationSingularityError:
             assert np.isnan(psi[i])
             continue
         assert psi[i] == pytest.approx(expected, abs=1e-12)
@@ -73,11 +75,11 @@ def test_arm_angle(stack, convention, reference):
 def test_arm_angle_is_nan_where_undefined():
     q = np.radians([0.0, -20, 0, -60, 0, 30, 0])
     for _ in range(30):  # q4 that puts the WCP straight above the shoulder (W_x = 0; W_y = 0 by symmetry)
-        w = y.frame_placement(q, "wcp")[0, 3]
+        w = yumi_pin.kinematics.frame_placement(q, "wcp")[0, 3]
         dq = np.zeros(7)
         dq[3] = 1e-7
-        q[3] -= w * 1e-7 / (y.frame_placement(q + dq, "wcp")[0, 3] - w)
-    with pytest.raises(y.RepresentationSingularityError):
+        q[3] -= w * 1e-7 / (yumi_pin.kinematics.frame_placement(q + dq, "wcp")[0, 3] - w)
+    with pytest.raises(yumi_pin.errors.RepresentationSingularityError):
         y.arm_angle(q)
     psi = y.arm_angle(np.stack([q, q + 0.1]))
     assert np.isnan(psi[0]) and np.isfinite(psi[1])

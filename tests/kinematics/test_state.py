@@ -9,6 +9,10 @@ import pinocchio as pin
 import pytest
 
 import yumi_pin
+import yumi_pin.arms
+import yumi_pin.kinematics
+import yumi_pin.redundancy
+import yumi_pin.singularities
 from yumi_pin import YUMI, State
 from yumi_pin.arms.yumi import variant
 from yumi_pin.errors import ArmMismatchError
@@ -50,20 +54,20 @@ def test_every_analysis_takes_a_state_and_gives_what_q_gives(random_poses):
     s = State(q)
     pairs = [
         (yumi_pin.fk, ()),
-        (yumi_pin.frames, ()),
-        (yumi_pin.joint_placements, ()),
+        (yumi_pin.kinematics.frames, ()),
+        (yumi_pin.kinematics.joint_placements, ()),
         (yumi_pin.jacobian, ("tool0",)),
-        (yumi_pin.dimensionless_jacobian, ()),
-        (yumi_pin.singular_values, ()),
-        (yumi_pin.seed_screws, ()),
-        (yumi_pin.null_space, ()),
+        (yumi_pin.kinematics.dimensionless_jacobian, ()),
+        (yumi_pin.kinematics.singular_values, ()),
+        (yumi_pin.kinematics.seed_screws, ()),
+        (yumi_pin.kinematics.null_space, ()),
         (yumi_pin.arm_angle, ("seed", "y")),
-        (yumi_pin.arm_angle_jacobian, ()),
-        (yumi_pin.augmented_jacobian, ()),
-        (yumi_pin.representation_measure, ()),
-        (yumi_pin.arm_angle_rate, ()),
+        (yumi_pin.redundancy.arm_angle_jacobian, ()),
+        (yumi_pin.redundancy.augmented_jacobian, ()),
+        (yumi_pin.redundancy.representation_measure, ()),
+        (yumi_pin.redundancy.arm_angle_rate, ()),
         (yumi_pin.self_motion, ()),
-        (yumi_pin.jacobian_minor, (3,)),
+        (yumi_pin.singularities.jacobian_minor, (3,)),
     ]
     for fn, args in pairs:
         np.testing.assert_array_equal(fn(s, *args), fn(q, *args), err_msg=fn.__name__)
@@ -126,30 +130,40 @@ def test_frames_and_jacobians_of_the_state(random_poses):
 def test_a_state_with_another_arm_is_refused_everywhere():
     srs = variant(a=0, b=0, c=0)
     s = State(np.zeros(7), srs)
-    for fn in (yumi_pin.within_limits, yumi_pin.dh_frames, yumi_pin.as_joint_vector, yumi_pin.seed_screws):
+    for fn in (
+        yumi_pin.within_limits,
+        yumi_pin.kinematics.dh_frames,
+        yumi_pin.kinematics.as_joint_vector,
+        yumi_pin.kinematics.seed_screws,
+    ):
         with pytest.raises(ArmMismatchError):
             fn(s, arm=YUMI)
-    np.testing.assert_allclose(yumi_pin.dh_frames(s), srs.dh_frames(np.zeros(7)), atol=0)
-    np.testing.assert_allclose(yumi_pin.seed_screws(s), s.jacobian("seed_F4", angular_first=True), atol=1e-12)
+    np.testing.assert_allclose(yumi_pin.kinematics.dh_frames(s), srs.dh_frames(np.zeros(7)), atol=0)
+    np.testing.assert_allclose(
+        yumi_pin.kinematics.seed_screws(s), s.jacobian("seed_F4", angular_first=True), atol=1e-12
+    )
 
 
 @pytest.mark.parametrize(
     ("call", "message"),
     [
         (
-            lambda: yumi_pin.dimensionless_jacobian(np.zeros(7), 0.0),
+            lambda: yumi_pin.kinematics.dimensionless_jacobian(np.zeros(7), 0.0),
             "length must be a positive number of metres",
         ),
-        (lambda: yumi_pin.singular_values(np.zeros(7), -1.0), "length must be a positive number"),
+        (lambda: yumi_pin.kinematics.singular_values(np.zeros(7), -1.0), "length must be a positive number"),
         (lambda: yumi_pin.within_limits(np.zeros(7), tol=float("nan")), "tol must be a non-negative number"),
         (lambda: yumi_pin.within_limits(np.zeros(7), tol="a"), "tol must be a non-negative number"),
-        (lambda: yumi_pin.lost_motion(np.zeros(7), rank=-1), "rank must be a whole number 0..6"),
+        (
+            lambda: yumi_pin.singularities.lost_motion(np.zeros(7), rank=-1),
+            "rank must be a whole number 0..6",
+        ),
         (lambda: yumi_pin.algorithmic_singularities(np.zeros(7), tol=True), "tol must be a non-negative"),
-        (lambda: yumi_pin.jacobian_minor(np.zeros(7), 3.0), "joint must be 1..7"),
+        (lambda: yumi_pin.singularities.jacobian_minor(np.zeros(7), 3.0), "joint must be 1..7"),
         (lambda: yumi_pin.kinematics.arm_model("kuka"), "arm must be an Arm or one of yumi"),
     ],
 )
 def test_arguments_are_checked(call, message):
     with pytest.raises(ValueError, match=message):
         call()
-    assert yumi_pin.urdf_string("yumi") == yumi_pin.urdf_string()
+    assert yumi_pin.arms.urdf_string("yumi") == yumi_pin.arms.urdf_string()

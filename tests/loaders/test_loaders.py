@@ -11,8 +11,12 @@ import pinocchio as pin
 import pytest
 
 import yumi_pin
-from yumi_pin import IIWA, YUMI, fk, load_robot, self_collision, srdf_string
-from yumi_pin.loaders import BACKENDS
+import yumi_pin.kinematics
+import yumi_pin.loaders
+from yumi_pin import IIWA, YUMI, fk
+from yumi_pin.kinematics.collision import self_collision
+from yumi_pin.kinematics.srdf import srdf_string
+from yumi_pin.loaders import BACKENDS, load_robot
 
 ARMS = [YUMI, IIWA]
 
@@ -120,7 +124,7 @@ def test_roboticstoolbox_finds_tool0(random_poses):
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # Robot.URDF's own deprecation note
-        robot = rtb.Robot.URDF(yumi_pin.URDF_PATH)
+        robot = rtb.Robot.URDF(yumi_pin.kinematics.URDF_PATH)
     assert [link.name for link in robot.ee_links] == ["tool0"]
     for q in random_poses(20):
         np.testing.assert_allclose(robot.fkine(q).A, fk(q), rtol=0, atol=1e-12)
@@ -142,7 +146,7 @@ def test_a_missing_tool_names_its_extra(backend):
         f"import sys; sys.modules[{backend!r}] = None\n"
         "import yumi_pin\n"
         "try:\n"
-        f"    yumi_pin.load_robot({backend!r})\n"
+        f"    yumi_pin.loaders.load_robot({backend!r})\n"
         "except ImportError as exc:\n"
         "    print(type(exc).__name__, exc)\n"
     )

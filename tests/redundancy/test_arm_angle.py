@@ -5,19 +5,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from yumi_pin import (
-    ArmAngleError,
-    RepresentationSingularityError,
-    arm_angle,
+from yumi_pin import ArmAngleError, arm_angle, jacobian, within_limits
+from yumi_pin.errors import RepresentationSingularityError
+from yumi_pin.kinematics import frame_placement
+from yumi_pin.redundancy import (
     arm_angle_geometry,
     arm_angle_jacobian,
     augmented_jacobian,
-    frame_placement,
-    jacobian,
+    reference_direction,
     representation_measure,
-    within_limits,
 )
-from yumi_pin.redundancy import reference_direction
 
 REFERENCES = ["z", "y", "axis1", [0.3, -0.2, 0.9]]
 

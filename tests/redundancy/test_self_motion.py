@@ -12,16 +12,15 @@ from yumi_pin import (
     AlgorithmicSingularityError,
     ArmAngleError,
     arm_angle,
-    arm_angle_jacobian,
-    arm_angle_rate,
     fk,
     jacobian,
-    jacobian_minor,
     move_arm_angle,
-    null_space,
-    paper_example,
     self_motion,
 )
+from yumi_pin.kinematics import null_space
+from yumi_pin.redundancy import arm_angle_jacobian, arm_angle_rate
+from yumi_pin.seed import paper_example
+from yumi_pin.singularities import jacobian_minor
 
 
 def test_null_space_is_one_dimensional_off_singularities(random_poses):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from yumi_pin import paper_example, paper_examples
+from yumi_pin.seed import paper_example, paper_examples
 
 
 def test_all_examples_are_there():

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from yumi_pin import classify, paper_examples, singular_value_ratio, tables
+from yumi_pin import classify
+from yumi_pin.kinematics import singular_value_ratio
+from yumi_pin.seed import paper_examples, tables
 
 
 def test_one_row_per_example_in_order():

@@ -7,19 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from yumi_pin import (
-    ALGORITHMIC_NAMES,
-    ALGORITHMIC_TOL,
-    algorithmic_singularities,
-    arm_angle,
-    arm_angle_jacobian,
-    arm_angle_rate,
-    fk,
-    frame_placement,
-    jacobian,
-    null_space,
-    singular_value_ratio,
-)
+from yumi_pin import ALGORITHMIC_NAMES, algorithmic_singularities, arm_angle, fk, jacobian
+from yumi_pin.kinematics import frame_placement, null_space, singular_value_ratio
+from yumi_pin.redundancy import arm_angle_jacobian, arm_angle_rate
+from yumi_pin.tolerances import ALGORITHMIC_TOL
 
 # docs/sources.md: J well conditioned, [J; d psi/dq] nearly singular (RobotStudio, e_r = z)
 AUGMENTATION_EXAMPLE_DEG = (0, -31.12, 61.30, -65.33, -132.67, -20.55, 0)

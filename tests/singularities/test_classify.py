@@ -7,19 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from yumi_pin import (
-    YUMI,
-    classify,
-    dimensionless_jacobian,
-    jacobian,
-    jacobian_minor,
-    joint_axes,
-    paper_example,
-    paper_examples,
-    within_limits,
-)
-from yumi_pin.seed import UNLISTED_SINGULAR_DEG
-from yumi_pin.singularities import balanced_screws, circuits, nearest_singular, screw_rank
+from yumi_pin import YUMI, classify, jacobian, joint_axes, within_limits
+from yumi_pin.kinematics import dimensionless_jacobian
+from yumi_pin.seed import UNLISTED_SINGULAR_DEG, paper_example, paper_examples
+from yumi_pin.singularities import balanced_screws, circuits, jacobian_minor, nearest_singular, screw_rank
 
 SINGULAR = [ex for ex in paper_examples() if ex.singular]
 CASES = YUMI.cases.as_dict()

@@ -8,20 +8,10 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from yumi_pin import (
-    ConfigLabel,
-    arm_angle,
-    config_label,
-    fk,
-    jacobian,
-    jacobian_minor,
-    kinematic_limitation,
-    null_space,
-    paper_example,
-    singular_value_ratio,
-    within_limits,
-)
-from yumi_pin.kinematics import dimensionless_jacobian
+from yumi_pin import arm_angle, config_label, fk, jacobian, kinematic_limitation, within_limits
+from yumi_pin.kinematics import dimensionless_jacobian, null_space, singular_value_ratio
+from yumi_pin.seed import paper_example
+from yumi_pin.singularities import ConfigLabel, jacobian_minor
 
 
 def test_ik_solutions_share_pose_and_arm_angle(ik_solutions):

@@ -11,8 +11,8 @@ import math
 import numpy as np
 import pytest
 
-from yumi_pin import IIWA, YUMI, Arm, LowestRank, State, joint_axes, lowest_rank
-from yumi_pin.singularities import circuits, screw_rank
+from yumi_pin import IIWA, YUMI, Arm, State, joint_axes, lowest_rank
+from yumi_pin.singularities import LowestRank, circuits, screw_rank
 from yumi_pin.singularities.dependencies import balanced_screws
 
 # the module, not the function of the same name that yumi_pin.singularities exports

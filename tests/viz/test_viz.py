@@ -17,7 +17,9 @@ import pytest
 import umsgpack
 
 from conftest import drawn_pixels
-from yumi_pin import IIWA, YUMI, State, arm_angle, arm_angle_geometry, classify, joint_axes, paper_example
+from yumi_pin import IIWA, YUMI, State, arm_angle, classify, joint_axes
+from yumi_pin.redundancy import arm_angle_geometry
+from yumi_pin.seed import paper_example
 from yumi_pin.viz import (
     COLORS,
     FIG2,

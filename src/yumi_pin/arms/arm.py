@@ -29,7 +29,7 @@ from yumi_pin.arms.parts import (
     CoincidentAxes,
     Joint,
 )
-from yumi_pin.errors import UnknownFrameError
+from yumi_pin.errors import InputError, UnknownFrameError
 from yumi_pin.immutable import read_only
 from yumi_pin.validation import joint_stack, joint_vector, non_negative
 
@@ -90,7 +90,7 @@ class Arm:
     def __post_init__(self) -> None:
         problems = checks.problems(self)
         if problems:
-            raise ValueError(f"arm {self.name!r}: " + "; ".join(problems))
+            raise InputError(f"arm {self.name!r}: " + "; ".join(problems))
 
     def __getstate__(self) -> dict:
         # the fields only: cached arrays and the Pinocchio model are rebuilt where the arm lands
@@ -145,7 +145,7 @@ class Arm:
         axes = [j.vendor_axis for j in self.joints]
         whole = all(isinstance(a, int | np.integer) and not isinstance(a, bool) for a in axes)
         if not whole or sorted(axes) != list(range(1, self.nq + 1)):
-            raise ValueError(
+            raise InputError(
                 f"the arm {self.name!r} has no vendor axis order: its vendor axis numbers are "
                 f"{axes}, not 1..{self.nq} in some order"
             )
@@ -315,7 +315,7 @@ class Arm:
         )
         axes = tuple(vendor_axes) if vendor_axes is not None else tuple(range(1, n + 1))
         if len(names) != n or len(axes) != n:
-            raise ValueError(f"arm {name!r}: one joint name and one vendor axis per DH row ({n})")
+            raise InputError(f"arm {name!r}: one joint name and one vendor axis per DH row ({n})")
         joints = tuple(
             Joint(i, int(axes[i - 1]), str(names[i - 1]), lo[i - 1], hi[i - 1], speed[i - 1])
             for i in range(1, n + 1)

@@ -17,6 +17,7 @@ import csv
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
+from yumi_pin.errors import InputError, UnknownNameError
 from yumi_pin.vocabulary import RelationKind
 
 __all__ = ["Case", "CaseCatalogue"]
@@ -56,12 +57,12 @@ class CaseCatalogue:
     def __post_init__(self) -> None:
         names = [c.name for c in self.cases]
         if len(set(names)) != len(names):
-            raise ValueError("a catalogue names each case once")
+            raise InputError("a catalogue names each case once")
         for c in self.cases:
             if c.twin is not None and (
                 c.twin not in names or set(self.get(c.twin).circuits) != set(c.circuits)
             ):
-                raise ValueError(f"case {c.name}: its twin {c.twin!r} must be a case with the same circuits")
+                raise InputError(f"case {c.name}: its twin {c.twin!r} must be a case with the same circuits")
 
     def __iter__(self) -> Iterator[Case]:
         return iter(self.cases)
@@ -77,7 +78,7 @@ class CaseCatalogue:
         for c in self.cases:
             if c.name == name:
                 return c
-        raise KeyError(name)
+        raise UnknownNameError(name)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -107,23 +108,23 @@ class CaseCatalogue:
         lines = [(n, line) for n, line in enumerate(text.splitlines(), start=1) if line.strip()]
         lines = [(n, line) for n, line in lines if not line.lstrip().startswith("#")]
         if not lines or tuple(h.strip() for h in next(csv.reader([lines[0][1]]))) != _COLUMNS:
-            raise ValueError(f"{source}: the header must be {', '.join(_COLUMNS)}")
+            raise InputError(f"{source}: the header must be {', '.join(_COLUMNS)}")
         cases = []
         for n, line in lines[1:]:
             cells = next(csv.reader([line]))
             try:
                 if len(cells) != len(_COLUMNS):
-                    raise ValueError(f"{len(cells)} values, the header has {len(_COLUMNS)}")
+                    raise InputError(f"{len(cells)} values, the header has {len(_COLUMNS)}")
                 row = dict(zip(_COLUMNS, (c.strip() for c in cells), strict=True))
                 circuits = tuple(
                     tuple(sorted(int(j) for j in part.split())) for part in row["circuits"].split(";")
                 )
                 kinds = tuple(RelationKind.parse(k.strip(), "relation kind") for k in row["kinds"].split(";"))
                 if len(kinds) != len(circuits) or any(len(c) < 2 for c in circuits):
-                    raise ValueError("one kind per circuit, each of two joints or more")
+                    raise InputError("one kind per circuit, each of two joints or more")
                 cases.append(
                     Case(row["case"], row["category"], circuits, kinds, row["twin"] or None, row["source"])
                 )
             except ValueError as exc:
-                raise ValueError(f"{source}, line {n}: {exc}") from None
+                raise InputError(f"{source}, line {n}: {exc}") from None
         return cls(tuple(cases))

@@ -13,6 +13,7 @@ from numpy.typing import ArrayLike
 from yumi_pin.arms.catalogue import CaseCatalogue
 from yumi_pin.arms.dh import DHRow
 from yumi_pin.arms.parts import ArmAngleSpec, CoincidentAxes, Joint
+from yumi_pin.errors import InputError
 
 __all__ = ["dh_rows", "per_joint", "problems"]
 
@@ -89,9 +90,9 @@ def problems(arm) -> list[str]:  # an Arm (arm.py imports this module)
 
 def _rows(rows: object) -> list:
     if isinstance(rows, str | bytes) or not isinstance(rows, Sequence | np.ndarray):
-        raise ValueError(f"DH rows must be a sequence of (theta_offset, d, a, alpha), got {rows!r}")
+        raise InputError(f"DH rows must be a sequence of (theta_offset, d, a, alpha), got {rows!r}")
     if len(rows) == 0:
-        raise ValueError("an arm needs at least one DH row")
+        raise InputError("an arm needs at least one DH row")
     return list(rows)
 
 
@@ -100,16 +101,16 @@ def _row(row: object, i: int) -> DHRow:
     if isinstance(row, DHRow):
         values = (row.theta_offset, row.d, row.a, row.alpha)
     elif isinstance(row, str | bytes):
-        raise ValueError(f"DH row {i}: expected four numbers (theta_offset, d, a, alpha), got {row!r}")
+        raise InputError(f"DH row {i}: expected four numbers (theta_offset, d, a, alpha), got {row!r}")
     else:
         try:
             values = tuple(float(v) for v in row)  # type: ignore[union-attr]
         except (TypeError, ValueError):
-            raise ValueError(
+            raise InputError(
                 f"DH row {i}: expected four numbers (theta_offset, d, a, alpha), got {row!r}"
             ) from None
         if len(values) != 4:
-            raise ValueError(f"DH row {i}: expected (theta_offset, d, a, alpha), got {len(values)} values")
+            raise InputError(f"DH row {i}: expected (theta_offset, d, a, alpha), got {len(values)} values")
     return DHRow(i, *values)
 
 
@@ -121,11 +122,11 @@ def per_joint(values: ArrayLike, n: int, what: str) -> list[float]:
             raise TypeError
         arr = arr.astype(float)
     except (TypeError, ValueError):
-        raise ValueError(f"{what}: expected {n} real numbers, got {values!r}") from None
+        raise InputError(f"{what}: expected {n} real numbers, got {values!r}") from None
     if arr.ndim == 0:
         arr = np.full(n, float(arr))
     if arr.shape != (n,) or not np.all(np.isfinite(arr)):
-        raise ValueError(f"{what}: expected {n} finite values, got {arr.tolist()!r}")
+        raise InputError(f"{what}: expected {n} finite values, got {arr.tolist()!r}")
     return [float(v) for v in arr]
 
 

@@ -7,6 +7,7 @@ from collections.abc import Mapping
 from yumi_pin.arms.arm import Arm
 from yumi_pin.arms.iiwa import IIWA
 from yumi_pin.arms.yumi import YUMI
+from yumi_pin.errors import InputError
 from yumi_pin.immutable import ReadOnlyMapping
 
 __all__ = ["ARMS", "resolve"]
@@ -24,4 +25,4 @@ def resolve(arm: Arm | str | None) -> Arm:
         return arm
     if isinstance(arm, str) and arm in ARMS:
         return ARMS[arm]
-    raise ValueError(f"arm must be an Arm or one of {', '.join(ARMS)}, got {arm!r}")
+    raise InputError(f"arm must be an Arm or one of {', '.join(ARMS)}, got {arm!r}")

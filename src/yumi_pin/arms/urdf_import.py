@@ -40,6 +40,7 @@ import pinocchio as pin
 from yumi_pin.arms.arm import Arm
 from yumi_pin.arms.dh import DHRow, dh_frames
 from yumi_pin.arms.parts import VELOCITY_PLACEHOLDER
+from yumi_pin.errors import InputError
 from yumi_pin.files import input_file
 
 __all__ = ["URDFImportError", "arm_from_urdf"]
@@ -54,7 +55,7 @@ _REVOLUTE = ("revolute", "continuous")
 _STDERR_LOCK = threading.Lock()
 
 
-class URDFImportError(ValueError):
+class URDFImportError(InputError):
     """A URDF file, or the chain asked for, cannot be imported as an arm; the message says why."""
 
 

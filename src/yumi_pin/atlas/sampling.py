@@ -27,6 +27,7 @@ import numpy as np
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch import BatchClassification, classify_batch
+from yumi_pin.errors import InputError
 from yumi_pin.immutable import read_only
 from yumi_pin.singularities.nearest import nearest_singular_rows
 
@@ -164,9 +165,9 @@ def starts(arm: Arm | str | None = None, samples: int = 300, seed: int = 0, with
     ``within_limits``, else uniform in [-pi, pi) per joint; ``numpy.random.default_rng(seed)``."""
     arm = resolve(arm)
     if isinstance(samples, bool) or not isinstance(samples, int | np.integer) or samples < 1:
-        raise ValueError(f"samples must be a whole number >= 1, got {samples!r}")
+        raise InputError(f"samples must be a whole number >= 1, got {samples!r}")
     if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise ValueError(f"seed must be a whole number >= 0, got {seed!r}")
+        raise InputError(f"seed must be a whole number >= 0, got {seed!r}")
     rng = np.random.default_rng(int(seed))
     if within_limits:
         return rng.uniform(arm.lower, arm.upper, size=(int(samples), arm.nq))
@@ -255,7 +256,7 @@ def atlas(
     """
     arm = resolve(arm)
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise ValueError(f"workers must be a whole number >= 1, got {workers!r}")
+        raise InputError(f"workers must be a whole number >= 1, got {workers!r}")
     began = time.perf_counter()
     q0 = starts(arm, samples, seed, within_limits)
     x, how = landings(q0, arm, workers=workers, dask=dask, solves=True)

@@ -23,6 +23,7 @@ import numpy as np
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch import classify_batch
+from yumi_pin.errors import InputError
 from yumi_pin.immutable import read_only
 from yumi_pin.singularities.distance import nearest_found
 
@@ -104,9 +105,9 @@ def joint_slice(
     arm = resolve(arm)
     j1, j2 = (int(j) for j in joints)
     if not (1 <= j1 <= arm.nq and 1 <= j2 <= arm.nq) or j1 == j2:
-        raise ValueError(f"joints must be two different joint numbers 1..{arm.nq}, got {joints!r}")
+        raise InputError(f"joints must be two different joint numbers 1..{arm.nq}, got {joints!r}")
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 3:
-        raise ValueError(f"steps must be a whole number >= 3, got {steps!r}")
+        raise InputError(f"steps must be a whole number >= 3, got {steps!r}")
     base = np.full(arm.nq, math.radians(FILLER_DEG)) if base is None else arm.joint_vector(base)
     values = np.linspace(-math.pi, math.pi, steps)
     gx, gy = np.meshgrid(values, values)

@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.immutable import read_only
 from yumi_pin.singularities.engine import Verdict, verdicts
 from yumi_pin.singularities.screening import clearance, pose_stack, screen
@@ -206,7 +207,7 @@ class BatchClassification:
     def concatenate(cls, parts: Sequence[BatchClassification]) -> BatchClassification:
         """One result of several, in order (same arm and tolerance)."""
         if not parts:
-            raise ValueError("nothing to concatenate")
+            raise InputError("nothing to concatenate")
         first = parts[0]
         width = max(p.circuits.shape[1] for p in parts)
         circuits = np.zeros((sum(len(p) for p in parts), width), dtype=np.uint16)
@@ -255,7 +256,7 @@ def analyse(
 
 def _method(method: str) -> str:
     if method not in ("vectorised", "reference"):
-        raise ValueError(f"unknown method {method!r}; use 'vectorised' or 'reference'")
+        raise InputError(f"unknown method {method!r}; use 'vectorised' or 'reference'")
     return method
 
 
@@ -268,7 +269,7 @@ def _workers(workers: int | None) -> int:
     if workers is None:
         return 1
     if isinstance(workers, bool) or not isinstance(workers, int | np.integer) or workers < 1:
-        raise ValueError(f"workers must be a positive whole number, got {workers!r}")
+        raise InputError(f"workers must be a positive whole number, got {workers!r}")
     return int(min(workers, os.cpu_count() or 1, 64))
 
 

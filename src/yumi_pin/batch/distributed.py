@@ -14,6 +14,7 @@ import numpy as np
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch.classification import BatchClassification, circuit_slots, classify_batch
+from yumi_pin.errors import InputError
 from yumi_pin.validation import tolerance
 
 __all__ = ["classify_blocks", "classify_dask"]
@@ -39,9 +40,9 @@ def classify_blocks(
     arm = resolve(arm)
     t = tolerance(tol, tol_deg)
     if not isinstance(q, da.Array):
-        raise TypeError(f"q must be a dask.array.Array, got {type(q).__name__}")
+        raise InputError(f"q must be a dask.array.Array, got {type(q).__name__}")
     if q.ndim != 2 or q.shape[1] != arm.nq:
-        raise ValueError(f"a stack of poses must be an (N, {arm.nq}) array, got shape {q.shape}")
+        raise InputError(f"a stack of poses must be an (N, {arm.nq}) array, got shape {q.shape}")
     q = q.astype(float).rechunk({1: arm.nq})  # whole rows in every block
     width = 8 + 2 * arm.nq + circuit_slots(arm.nq)
     return q.map_blocks(

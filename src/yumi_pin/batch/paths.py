@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.batch.classification import BatchClassification, classify_batch
+from yumi_pin.errors import InputError
 from yumi_pin.immutable import read_only
 from yumi_pin.redundancy.stacked import stacked_arm_angle
 from yumi_pin.singularities import ALGORITHMIC_NAMES, algorithmic_singularities
@@ -178,14 +179,14 @@ def _times(t: ArrayLike | None, n: int) -> tuple[np.ndarray, bool]:
         return np.arange(n, dtype=float), False
     arr = real_array(t, "t", "real numbers (seconds)")
     if arr.shape != (n,):
-        raise ValueError(f"t must have one time per sample ({n}), got shape {arr.shape}")
+        raise InputError(f"t must have one time per sample ({n}), got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):
-        raise ValueError(
+        raise InputError(
             f"t must be finite; sample {int(np.argmax(~np.isfinite(arr)))} is {arr[~np.isfinite(arr)][0]}"
         )
     if n > 1 and np.any(np.diff(arr) < 0):
         i = int(np.argmax(np.diff(arr) < 0))
-        raise ValueError(
+        raise InputError(
             f"t must not decrease: sample {i + 1} ({arr[i + 1]} s) comes before sample {i} ({arr[i]} s)"
         )
     return arr, True

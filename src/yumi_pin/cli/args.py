@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from yumi_pin.arms import ARMS, YUMI, Arm
+from yumi_pin.errors import YumiPinError
 from yumi_pin.files import output_file
 from yumi_pin.redundancy import REFERENCES
 from yumi_pin.tolerances import TOL_DEG
@@ -39,7 +40,7 @@ __all__ = [
 ]
 
 
-class UsageError(Exception):
+class UsageError(YumiPinError):
     """A mistake in what the user typed: reported in one line, exit code 2."""
 
 

@@ -1,4 +1,5 @@
-"""The ``collisions`` command: which pairs of links collide at a pose (:func:`yumi_pin.self_collision`).
+"""The ``collisions`` command: which pairs of links collide at a pose
+(:func:`yumi_pin.kinematics.collision.self_collision`).
 
 Degrees in (``--rad`` for radians), the seed's order q1..q7 or ABB's with ``--abb``.
 """

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from yumi_pin.errors import InputError
 from yumi_pin.geometry.rotations import cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.tolerances import TRANSVERSAL_RTOL
@@ -48,9 +49,9 @@ class Line:
         for name in ("direction", "point"):
             v = real_array(getattr(self, name), f"a line's {name}", "3 real numbers")
             if v.shape != (3,) or not np.all(np.isfinite(v)):
-                raise ValueError(f"a line's {name} must be 3 finite numbers, got {v.tolist()!r:.80}")
+                raise InputError(f"a line's {name} must be 3 finite numbers, got {v.tolist()!r:.80}")
         if not np.any(self.direction):
-            raise ValueError("a line's direction must not be the zero vector")
+            raise InputError("a line's direction must not be the zero vector")
         object.__setattr__(self, "direction", read_only(self.direction))
         object.__setattr__(self, "point", read_only(self.point))
 

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from yumi_pin.errors import InputError
 from yumi_pin.geometry.lines import (
     Line,
     LineTests,
@@ -91,17 +92,17 @@ def describe(axes: Sequence[int], lines: Sequence[Line], rtol: float = RELATION_
     """
     rtol = relative(rtol)
     if isinstance(axes, str | bytes) or not hasattr(axes, "__iter__"):
-        raise ValueError(f"axes must be joint numbers (1-based), got {axes!r:.60}")
+        raise InputError(f"axes must be joint numbers (1-based), got {axes!r:.60}")
     if isinstance(lines, str | bytes) or not hasattr(lines, "__iter__"):
-        raise ValueError(f"lines must be Line objects, one per axis, got {lines!r:.60}")
+        raise InputError(f"lines must be Line objects, one per axis, got {lines!r:.60}")
     axes = tuple(axes)
     lines = list(lines)
     if not lines or not all(isinstance(x, Line) for x in lines):
-        raise ValueError("lines must be one or more Line objects (yumi_pin.Line), one per axis")
+        raise InputError("lines must be one or more Line objects (yumi_pin.geometry.Line), one per axis")
     if not all(isinstance(a, int | np.integer) and not isinstance(a, bool) for a in axes):
-        raise ValueError(f"axes must be joint numbers (1-based whole numbers), got {axes!r:.60}")
+        raise InputError(f"axes must be joint numbers (1-based whole numbers), got {axes!r:.60}")
     if len(axes) != len(lines):
-        raise ValueError("axes and lines must have the same length")
+        raise InputError("axes and lines must have the same length")
     g = LineTests(lines, rtol)
     names = _names(axes)
     n = len(lines)

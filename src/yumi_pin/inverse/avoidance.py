@@ -25,7 +25,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
-from yumi_pin.errors import ArmAngleError
+from yumi_pin.errors import ArmAngleError, InputError
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.inverse.inputs import prepared, problem
 from yumi_pin.inverse.search import wrap
@@ -152,7 +152,7 @@ def escape(
     arm, start = state.arm, state.q
     clearance = positive(clearance, "clearance", "radians")
     if clearance > MAX_CLEARANCE:
-        raise ValueError(f"clearance must be at most {MAX_CLEARANCE:.6g} rad (180 deg), got {clearance!r}")
+        raise InputError(f"clearance must be at most {MAX_CLEARANCE:.6g} rad (180 deg), got {clearance!r}")
     pose = state.fk
     cases = classify(state).cases
     categories = sorted(

@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.errors import RepresentationSingularityError
+from yumi_pin.errors import InputError, RepresentationSingularityError
 from yumi_pin.inverse.reduction import structure, target
 from yumi_pin.inverse.search import grid, wrap
 from yumi_pin.redundancy.arm_angles import convention_of, reference_direction
@@ -30,14 +30,14 @@ def as_pose(pose: ArrayLike) -> np.ndarray:
     """``pose`` as a 4x4 float array of a rigid transform; ``ValueError`` saying what is wrong."""
     t = real_array(pose, "a pose", "a 4x4 homogeneous transform of real numbers")
     if t.shape != (4, 4):
-        raise ValueError(f"a pose must be a 4x4 homogeneous transform, got shape {t.shape}")
+        raise InputError(f"a pose must be a 4x4 homogeneous transform, got shape {t.shape}")
     if not np.all(np.isfinite(t)):
-        raise ValueError("a pose must be finite numbers (no NaN or inf)")
+        raise InputError("a pose must be finite numbers (no NaN or inf)")
     if np.max(np.abs(t[3] - [0.0, 0.0, 0.0, 1.0])) > 1e-12:
-        raise ValueError(f"a pose's last row must be 0 0 0 1, got {t[3].tolist()}")
+        raise InputError(f"a pose's last row must be 0 0 0 1, got {t[3].tolist()}")
     off = float(np.max(np.abs(t[:3, :3].T @ t[:3, :3] - np.eye(3))))
     if off > 1e-9 or np.linalg.det(t[:3, :3]) < 0:
-        raise ValueError(f"a pose's upper-left 3x3 must be a rotation matrix (|R^T R - I| = {off:.1e})")
+        raise InputError(f"a pose's upper-left 3x3 must be a rotation matrix (|R^T R - I| = {off:.1e})")
     u, _, vt = np.linalg.svd(t[:3, :3])  # the nearest rotation, so 1e-10 residuals mean something
     t[:3, :3] = u @ vt
     return t
@@ -50,9 +50,9 @@ def as_config(config: object) -> ConfigLabel | None:
     try:
         values = tuple(config)  # type: ignore[arg-type]
     except TypeError:
-        raise ValueError(f"config must be three signs (s2, s6, sdet), got {config!r}") from None
+        raise InputError(f"config must be three signs (s2, s6, sdet), got {config!r}") from None
     if len(values) != 3 or any(isinstance(v, bool) or v not in (1, -1) for v in values):
-        raise ValueError(f"config must be three signs (s2, s6, sdet), each +1 or -1, got {config!r}")
+        raise InputError(f"config must be three signs (s2, s6, sdet), each +1 or -1, got {config!r}")
     return ConfigLabel(*(int(v) for v in values))
 
 

@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
+from yumi_pin.errors import InputError
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.inverse.inputs import Problem, prepared, problem
 from yumi_pin.inverse.results import IKSolution
@@ -251,7 +252,7 @@ def arm_angle_map(
     """
     step = positive(step, "step", "radians")
     if step > math.pi / 4:
-        raise ValueError(f"step must be at most pi/4 rad (45 deg), got {step}")
+        raise InputError(f"step must be at most pi/4 rad (45 deg), got {step}")
     p = problem(pose, 0.0, convention, reference, within_limits, config, arm)
     return _sweep(p, prepared(p), step, singular_distance, progress)
 
@@ -325,11 +326,11 @@ def best_arm_angle(
         else arm_angle_map(pose, convention, reference, True, config, step, True, arm=arm)
     )
     if not isinstance(m, ArmAngleMap):
-        raise ValueError(
+        raise InputError(
             f"amap must be an ArmAngleMap (arm_angle_map's result) or None, got {type(m).__name__}"
         )
     if not m.within_limits or not m.with_distances:
-        raise ValueError("best_arm_angle needs a map within the joint limits with singular distances")
+        raise InputError("best_arm_angle needs a map within the joint limits with singular distances")
     samples = [s for s in m.samples if config is None or tuple(s.config) == tuple(config)]
     if not samples:
         return None

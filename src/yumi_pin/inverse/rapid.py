@@ -31,7 +31,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.errors import YumiPinError
+from yumi_pin.errors import InputError
 from yumi_pin.geometry import matrix_to_quaternion
 from yumi_pin.immutable import read_only
 from yumi_pin.validation import is_finite_number, real_array
@@ -70,7 +70,7 @@ _DECL = re.compile(
 _TOKEN = re.compile(r"\[|\]|,|[^\[\],\s](?:[^\[\],]*[^\[\],\s])?")  # an atom: no outer whitespace
 
 
-class RapidError(YumiPinError):
+class RapidError(InputError):
     """A RAPID literal that cannot be read, or values that cannot be written as one (a ``ValueError``)."""
 
 

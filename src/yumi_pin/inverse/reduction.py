@@ -33,6 +33,7 @@ import numpy as np
 
 from yumi_pin.arms import Arm
 from yumi_pin.arms.dh import DHRow, dh_transform
+from yumi_pin.errors import InputError
 from yumi_pin.geometry import Line, closest_points
 from yumi_pin.kinematics.model import memo
 
@@ -87,7 +88,7 @@ def _meeting(rows: tuple[DHRow, ...], k: int) -> Meeting:
     for theta in (0.7, -1.3):
         b, a, gap = meet(theta)
         if gap > 1e-9:
-            raise ValueError(f"axes {k - 1} and {k + 1} do not meet for every value of joint {k}")
+            raise InputError(f"axes {k - 1} and {k + 1} do not meet for every value of joint {k}")
         fits.append((theta, b, a))
     (t1, b1, a1), (t2, b2, a2) = fits
     tan1, tan2 = math.tan(t1 / 2), math.tan(t2 / 2)
@@ -96,7 +97,7 @@ def _meeting(rows: tuple[DHRow, ...], k: int) -> Meeting:
     b, a, _ = meet(2.1)
     tan3 = math.tan(1.05)
     if abs(m.before0 + m.before_tan * tan3 - b) > 1e-9 or abs(m.after0 + m.after_tan * tan3 - a) > 1e-9:
-        raise ValueError(f"the meeting point of axes {k - 1} and {k + 1} does not follow tan(q{k}/2)")
+        raise InputError(f"the meeting point of axes {k - 1} and {k + 1} does not follow tan(q{k}/2)")
     return m
 
 
@@ -123,16 +124,16 @@ def structure(arm: Arm) -> Structure:
 def _structure(arm: Arm) -> Structure:
     why = f"the closed-form IK needs YuMi's kind of arm; the arm {arm.name!r}"
     if arm.nq != 7:
-        raise ValueError(f"{why} has {arm.nq} joints, not 7")
+        raise InputError(f"{why} has {arm.nq} joints, not 7")
     if arm.shoulder is None or arm.wrist is None or arm.arm_angle is None or arm.wcp != 6:
-        raise ValueError(f"{why} has no shoulder, wrist, arm angle or WCP at F6")
+        raise InputError(f"{why} has no shoulder, wrist, arm angle or WCP at F6")
     if (arm.shoulder.joint, arm.wrist.joint) != (2, 6):
-        raise ValueError(f"{why} has its shoulder at joint {arm.shoulder.joint}, wrist at {arm.wrist.joint}")
+        raise InputError(f"{why} has its shoulder at joint {arm.shoulder.joint}, wrist at {arm.wrist.joint}")
     if arm.arm_angle.shoulder_joint != 1 or arm.arm_angle.elbow_axis != 4:
-        raise ValueError(f"{why} measures its arm angle with other joints")
+        raise InputError(f"{why} measures its arm angle with other joints")
     rows = tuple(arm.dh)
     if abs(rows[6].a) > 1e-15:
-        raise ValueError(f"{why} has an offset a7 = {rows[6].a} after its last joint")
+        raise InputError(f"{why} has an offset a7 = {rows[6].a} after its last joint")
     value = Structure(
         rows=rows,
         shoulder=_meeting(rows, 2),

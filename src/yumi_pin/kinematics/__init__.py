@@ -15,12 +15,21 @@ from yumi_pin.kinematics.jacobians import (
     singular_values,
 )
 from yumi_pin.kinematics.joints import as_joint_vector, dh_frames, from_abb, to_abb, within_limits
-from yumi_pin.kinematics.model import URDF_PATH, arm_model, build_model, load_model, load_models, urdf_path
+from yumi_pin.kinematics.model import (
+    SRDF_PATH,
+    URDF_PATH,
+    arm_model,
+    build_model,
+    load_model,
+    load_models,
+    urdf_path,
+)
 from yumi_pin.kinematics.nullspace import null_space
 from yumi_pin.kinematics.screws import joint_axes, screw_derivatives
 from yumi_pin.kinematics.state import State, as_state
 
 __all__ = [
+    "SRDF_PATH",
     "URDF_PATH",
     "State",
     "arm_model",

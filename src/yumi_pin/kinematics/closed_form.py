@@ -8,6 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.kinematics.state import State, arm_and_q
 
 __all__ = ["seed_screws", "table1_dimensions"]
@@ -36,7 +37,7 @@ def table1_dimensions(arm: Arm | None = None) -> dict[str, float]:
         and math.isclose(r[4].a, -r[5].a)
     )
     if not ok:
-        raise ValueError(f"the arm {arm.name!r} does not have the form of the seed's Table 1")
+        raise InputError(f"the arm {arm.name!r} does not have the form of the seed's Table 1")
     return {"a": r[1].a, "b": r[2].a, "c": r[4].a, "d": r[0].d, "e": r[2].d, "f": r[4].d, "g": r[6].d}
 
 

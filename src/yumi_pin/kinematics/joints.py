@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.kinematics.state import State, arm_and_q
 from yumi_pin.validation import bounded_joints, real_array
 
@@ -87,7 +88,7 @@ def abb_axis_names(arm: Arm | None = None) -> tuple[str, ...]:
     arm = resolve(arm)
     arm.vendor_order  # noqa: B018 -- raises ValueError for an arm without one
     if arm.nq > _ROBOT_AXES + len(_EXTERNAL):
-        raise ValueError(f"the arm {arm.name!r} has {arm.nq} axes; a RAPID jointtarget holds at most 12")
+        raise InputError(f"the arm {arm.name!r} has {arm.nq} axes; a RAPID jointtarget holds at most 12")
     return tuple(
         f"rax_{k}" if k <= _ROBOT_AXES else f"eax_{_EXTERNAL[k - _ROBOT_AXES - 1]}"
         for k in range(1, arm.nq + 1)
@@ -140,14 +141,14 @@ def from_abb(axes_1_to_6: ArrayLike, eax_a: ArrayLike | None = None, *, arm: Arm
     axes = _stack(axes_1_to_6, "axes_1_to_6", robot, what, names[:robot])
     if arm.nq <= _ROBOT_AXES:
         if eax_a is not None:
-            raise ValueError(f"the arm {arm.name!r} has {arm.nq} axes, no axis 7: leave out eax_a")
+            raise InputError(f"the arm {arm.name!r} has {arm.nq} axes, no axis 7: leave out eax_a")
         return from_abb_order(axes, arm=arm)
     if eax_a is None:
-        raise ValueError(f"the arm {arm.name!r} has an axis 7: give eax_a (ABB axis 7, radians)")
+        raise InputError(f"the arm {arm.name!r} has an axis 7: give eax_a (ABB axis 7, radians)")
     ext = _real(eax_a, "eax_a")
     if ext.shape != axes.shape[:-1]:
         want = "one number" if axes.ndim == 1 else f"({len(axes)},) numbers, one per pose,"
-        raise ValueError(
+        raise InputError(
             f"eax_a must be {want} to go with axes_1_to_6 of shape {axes.shape}, got shape {ext.shape}"
         )
     _finite(ext, "eax_a", None)
@@ -181,7 +182,7 @@ def _abb_arm(arm: Arm | None) -> Arm:
     arm = resolve(arm)
     arm.vendor_order  # noqa: B018 -- raises ValueError for an arm without one
     if arm.nq > _ROBOT_AXES + 1:
-        raise ValueError(
+        raise InputError(
             f"from_abb and to_abb take ABB axes 1..6 and eax_a; the arm {arm.name!r} has {arm.nq} axes "
             "(use to_abb_order and from_abb_order)"
         )
@@ -207,7 +208,7 @@ def _stack(value: object, name: str, width: int, what: str, labels: tuple[str, .
     """``value`` as a float (width,) or (N, width) array of finite numbers, or a ``ValueError``."""
     arr = _real(value, name)
     if arr.ndim not in (1, 2) or arr.shape[-1] != width:
-        raise ValueError(
+        raise InputError(
             f"{name} must be {width} {what}, or an (N, {width}) stack of them; got shape {arr.shape}"
         )
     _finite(arr, name, labels)
@@ -222,7 +223,7 @@ def _finite(arr: np.ndarray, name: str, labels: tuple[str, ...] | None) -> None:
     where = tuple(int(i) for i in np.argwhere(bad)[0])
     at = f"{name}[{', '.join(map(str, where))}]" if where else name
     label = f" ({labels[where[-1]]})" if labels and where else ""
-    raise ValueError(f"{at}{label} is {arr[where]}: joint values must be finite numbers (radians)")
+    raise InputError(f"{at}{label} is {arr[where]}: joint values must be finite numbers (radians)")
 
 
 def _bounded(arr: np.ndarray, name: str, labels: tuple[str, ...] | None) -> None:

@@ -18,7 +18,7 @@ def null_space(q: ArrayLike | State, rtol: float = NULL_SPACE_RTOL, *, arm: Arm 
 
     Returns an n x m array (rad/rad), m = n - rank(J): for YuMi 1 off kinematic singularities, 2 at
     the seed's rank-5 poses. The rank counts singular values of
-    :func:`yumi_pin.dimensionless_jacobian` above ``rtol`` times the largest. For a 7-joint arm and
+    :func:`yumi_pin.kinematics.dimensionless_jacobian` above ``rtol`` times the largest. For a 7-joint arm and
     m = 1 the vector is oriented like the generalised cross product of J's rows in the seed's screw
     form, whose component i is ``(-1)**(i+1) det(J without joint i)``; so for YuMi its joint-3
     component has the sign of ``det J_-3`` (:func:`yumi_pin.config_label`).

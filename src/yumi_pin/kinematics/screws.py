@@ -38,8 +38,9 @@ def joint_axes(
 def screw_derivatives(
     q: ArrayLike | State, length: float | None = None, *, arm: Arm | None = None
 ) -> np.ndarray:
-    """``D[k, i] = d S_i / d q_k``, (n, n, 6), for the columns of :func:`yumi_pin.dimensionless_jacobian`
-    with ``angular_first=True`` (see :attr:`yumi_pin.State.screw_derivatives`)."""
+    """``D[k, i] = d S_i / d q_k``, (n, n, 6), for the columns of
+    :func:`yumi_pin.kinematics.dimensionless_jacobian` with ``angular_first=True`` (see
+    :attr:`yumi_pin.State.screw_derivatives`)."""
     state = as_state(q, arm)
     if length is None:
         return np.array(state.screw_derivatives)

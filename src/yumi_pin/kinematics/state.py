@@ -24,7 +24,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.errors import ArmMismatchError
+from yumi_pin.errors import ArmMismatchError, InputError
 from yumi_pin.geometry import Line, cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics.model import arm_model
@@ -77,7 +77,7 @@ class State:
             put(self, "_data", pin.Data(model))
             return
         if not isinstance(data, pin.Data) or len(data.oMi) != model.njoints:
-            raise ValueError("data must be a pinocchio.Data of the model (model.createData())")
+            raise InputError("data must be a pinocchio.Data of the model (model.createData())")
         put(self, "_data", data)
         self._world, self._placements  # noqa: B018 -- computed now, while the caller's Data is ours
         put(self, "_data", None)
@@ -191,7 +191,7 @@ class State:
         the arm's characteristic length). A new array."""
         length = self.arm.length if length is None else positive(length, "length", "metres")
         if length < LENGTH_FLOOR:  # a subnormal length made infinities
-            raise ValueError(
+            raise InputError(
                 f"length must be a positive number of metres, at least {LENGTH_FLOOR:g}, got {length!r}"
             )
         j = np.array(self._world)
@@ -238,12 +238,12 @@ def brackets(s: np.ndarray) -> np.ndarray:
 def _check_model(model: object, arm: Arm) -> None:
     """``model`` is a Pinocchio model of ``arm``: its joints sit where the arm's DH table puts them."""
     if not isinstance(model, pin.Model):
-        raise ValueError(f"model must be a pinocchio.Model, got {type(model).__name__}")
+        raise InputError(f"model must be a pinocchio.Model, got {type(model).__name__}")
     if model.nq != arm.nq:
-        raise ValueError(f"the model has {model.nq} joints, the arm {arm.name!r} {arm.nq}")
+        raise InputError(f"the model has {model.nq} joints, the arm {arm.name!r} {arm.nq}")
     placed = np.array([model.jointPlacements[i].homogeneous for i in range(1, arm.nq + 1)])
     if not np.allclose(placed, arm.joint_origins, rtol=0, atol=MODEL_MATCH_TOL):
-        raise ValueError(f"the model's joints are not where the DH table of the arm {arm.name!r} puts them")
+        raise InputError(f"the model's joints are not where the DH table of the arm {arm.name!r} puts them")
 
 
 def arm_and_q(q: ArrayLike | State, arm: Arm | str | None = None) -> tuple[Arm, np.ndarray]:

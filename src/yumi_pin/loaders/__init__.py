@@ -1,6 +1,6 @@
 """An arm in the tools people already use, robot_descriptions style: ``load_robot(backend, arm)``
 returns the tool's own object, built from the arm's URDF (the committed file for the shipped arms,
-:data:`yumi_pin.URDF_PATH`) and SRDF.
+:data:`yumi_pin.kinematics.URDF_PATH`) and SRDF.
 
 - ``"pinocchio"``: a ``pinocchio.RobotWrapper`` with the collision pairs the SRDF checks and the
   reference posture as ``q0`` (and ``model.referenceConfigurations["reference"]``);
@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 
 __all__ = ["BACKENDS", "Backend", "load_robot"]
 
@@ -51,6 +52,6 @@ def load_robot(backend: str = "pinocchio", arm: Arm | str | None = None) -> Any:
     """
     spec = BACKENDS.get(backend) if isinstance(backend, str) else None
     if spec is None:
-        raise ValueError(f"unknown backend {backend!r}; the backends are {', '.join(BACKENDS)}")
+        raise InputError(f"unknown backend {backend!r}; the backends are {', '.join(BACKENDS)}")
     loader = getattr(importlib.import_module(f"{__name__}.{spec.module}"), spec.function)
     return loader(resolve(arm))

@@ -3,7 +3,7 @@ excluded from contact and the reference posture as a keyframe.
 
 The URDF itself carries MuJoCo's compiler hints (``fusestatic="false"``, so ``tool0`` and ``wcp``
 stay bodies; ``discardvisual="false"``, with the visual shapes given no contacts), so
-``mujoco.MjModel.from_xml_path(yumi_pin.URDF_PATH)`` works too; what the loader adds is the
+``mujoco.MjModel.from_xml_path(yumi_pin.kinematics.URDF_PATH)`` works too; what the loader adds is the
 exclusions and the keyframe. Neighbouring bodies never collide in MuJoCo; the collision shapes of
 the others do not meet at any pose within the limits except where the links themselves would
 (:mod:`yumi_pin.arms.urdf`), so the arm held at rest in zero gravity stays where it is.

@@ -37,7 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
-from yumi_pin.errors import ArmAngleError, RepresentationSingularityError
+from yumi_pin.errors import ArmAngleError, InputError, RepresentationSingularityError
 from yumi_pin.geometry import cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics import State, as_state
@@ -77,7 +77,7 @@ def reference_direction(reference: str | ArrayLike) -> np.ndarray:
         try:
             return np.array(REFERENCES[Reference(reference)])
         except ValueError:
-            raise ValueError(
+            raise InputError(
                 f"unknown reference {reference!r}; use one of z, y, axis1 or a 3-vector"
             ) from None
     return direction(reference, "a reference direction")
@@ -88,7 +88,7 @@ def convention_of(convention: str) -> Convention:
     try:
         return Convention(convention)
     except ValueError:
-        raise ValueError(f"unknown arm-angle convention {convention!r}; use 'abb' or 'seed'") from None
+        raise InputError(f"unknown arm-angle convention {convention!r}; use 'abb' or 'seed'") from None
 
 
 def _is_axis1(reference: str | ArrayLike) -> bool:
@@ -131,7 +131,7 @@ class ArmAngleGeometry:
 
 def _spec(arm: Arm):
     if arm.arm_angle is None or arm.wcp is None:
-        raise ValueError(f"the arm {arm.name!r} has no arm angle (no ArmAngleSpec and WCP)")
+        raise InputError(f"the arm {arm.name!r} has no arm angle (no ArmAngleSpec and WCP)")
     return arm.arm_angle
 
 

@@ -1,7 +1,7 @@
 """The arm-angle self-motion, and moving along it with tool0 held (the seed, Section 4.2).
 
 A 7R arm off its kinematic singularities has a one-dimensional self-motion: joint rates that leave
-tool0 where it is (:func:`yumi_pin.null_space`). The arm-angle self-motion is the one that changes
+tool0 where it is (:func:`yumi_pin.kinematics.null_space`). The arm-angle self-motion is the one that changes
 the arm angle at unit rate; it exists unless the arm angle's gradient is blind to the null space (an
 algorithmic singularity, see :mod:`yumi_pin.singularities.algorithmic`). Joint values in radians,
 positions in metres.
@@ -16,7 +16,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
-from yumi_pin.errors import AlgorithmicSingularityError, ArmAngleError
+from yumi_pin.errors import AlgorithmicSingularityError, ArmAngleError, InputError
 from yumi_pin.kinematics import State, as_state, null_space
 from yumi_pin.redundancy.arm_angles import (
     arm_angle,
@@ -41,7 +41,7 @@ __all__ = ["arm_angle_rate", "move_arm_angle", "self_motion"]
 
 def _one_redundant(state: State) -> State:
     if state.arm.nq != 7:
-        raise ValueError(
+        raise InputError(
             f"the self-motion needs a 7-joint arm (one joint more than the six of a pose); "
             f"the arm {state.arm.name!r} has {state.arm.nq}"
         )
@@ -53,7 +53,7 @@ def arm_angle_rate(
 ) -> float:
     """``d psi/dq . n``: radians of arm angle per radian of joint motion along the unit self-motion n.
 
-    n is :func:`yumi_pin.null_space` (oriented by the minors of J). NaN at a kinematic singularity
+    n is :func:`yumi_pin.kinematics.null_space` (oriented by the minors of J). NaN at a kinematic singularity
     (no unique self-motion). Zero at an algorithmic singularity. Raises like :func:`yumi_pin.arm_angle`
     where the arm angle is undefined.
     """

@@ -12,6 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.geometry import cross3
 from yumi_pin.kinematics.stacked import stacked_frames
 from yumi_pin.redundancy.arm_angles import convention_of, reference_direction
@@ -34,7 +35,7 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def _geometry(q: ArrayLike, arm: Arm) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """S, W and h4 of every pose, (N, 3) each (see :class:`yumi_pin.redundancy.ArmAngleGeometry`)."""
     if arm.arm_angle is None or arm.wcp is None:
-        raise ValueError(f"the arm {arm.name!r} has no arm angle (no ArmAngleSpec and WCP)")
+        raise InputError(f"the arm {arm.name!r} has no arm angle (no ArmAngleSpec and WCP)")
     spec = arm.arm_angle
     f = stacked_frames(q, arm=arm)
     k = spec.shoulder_joint
@@ -63,7 +64,7 @@ def _measure(s, w, h4, e_r, convention: Convention, reference) -> np.ndarray:
 def stacked_representation_measure(
     q: ArrayLike, convention: str = "abb", reference: str | ArrayLike = "z", *, arm: Arm | None = None
 ) -> np.ndarray:
-    """:func:`yumi_pin.representation_measure` of every pose of an (N, n) stack: (N,)."""
+    """:func:`yumi_pin.redundancy.representation_measure` of every pose of an (N, n) stack: (N,)."""
     arm = resolve(arm)
     conv, e_r = convention_of(convention), reference_direction(reference)
     s, w, h4 = _geometry(q, arm)

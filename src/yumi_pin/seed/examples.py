@@ -15,6 +15,7 @@ from importlib import resources
 import numpy as np
 
 from yumi_pin.arms import YUMI
+from yumi_pin.errors import InputError
 
 __all__ = ["UNLISTED_SINGULAR_DEG", "PaperExample", "paper_example", "paper_examples"]
 
@@ -75,16 +76,16 @@ def paper_examples() -> tuple[PaperExample, ...]:
                 )
             )
         except (KeyError, TypeError, ValueError) as exc:
-            raise ValueError(f"{_RESOURCE}, line {line}: malformed row ({exc})") from None
+            raise InputError(f"{_RESOURCE}, line {line}: malformed row ({exc})") from None
     return tuple(rows)
 
 
 def paper_example(case: str) -> PaperExample:
     """The example of ``case`` (e.g. ``"A2a"``, ``"C"``, ``"Fig4"``); case-insensitive."""
     if not isinstance(case, str):
-        raise ValueError(f"case must be a case label such as 'A2a' (a str), got {case!r:.60}")
+        raise InputError(f"case must be a case label such as 'A2a' (a str), got {case!r:.60}")
     for example in paper_examples():
         if example.case.lower() == case.lower():
             return example
     known = ", ".join(e.case for e in paper_examples())
-    raise ValueError(f"no example pose for case {case!r}; the seed's cases are: {known}")
+    raise InputError(f"no example pose for case {case!r}; the seed's cases are: {known}")

@@ -19,7 +19,7 @@ radians or dimensionless rates, comparable to an angle):
   per radian of joint motion along the self-motion (typically 0.1 to 1; NaN where J is
   rank-deficient or the arm angle undefined). It is reported only where neither the shoulder nor
   the wrist singularity is, since those lock the arm angle as well, and only where J has full rank;
-- ``representation``: :func:`yumi_pin.representation_measure`, a sine.
+- ``representation``: :func:`yumi_pin.redundancy.representation_measure`, a sine.
 """
 
 from __future__ import annotations

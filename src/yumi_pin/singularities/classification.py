@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.geometry import LineRelation, describe
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.kinematics import State, as_state
@@ -199,7 +200,7 @@ def classify(
     refuse_short(state.arm)
     tol = tolerance(tol, tol_deg)
     if not isinstance(thorough, bool | np.bool_):
-        raise ValueError(f"thorough must be True or False, got {thorough!r}")
+        raise InputError(f"thorough must be True or False, got {thorough!r}")
     v = verdicts(state.q[None], tol, state.arm, thorough=bool(thorough))[0]
     lower = clearance(state.q, arm=state.arm, engine="numpy")
     if not math.isnan(v.singular_distance):

@@ -25,6 +25,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics import State, as_state
 from yumi_pin.kinematics.stacked import is_stack, joint_stack, stacked_screws
@@ -56,9 +57,9 @@ class ConfigLabel(NamedTuple):
 
 def _label_joints(arm: Arm) -> tuple[int, int, int]:
     if arm.nq != 7:
-        raise ValueError(f"configuration labels need a 7-joint arm; the arm {arm.name!r} has {arm.nq}")
+        raise InputError(f"configuration labels need a 7-joint arm; the arm {arm.name!r} has {arm.nq}")
     if not arm.has_config_labels:
-        raise ValueError(
+        raise InputError(
             f"the arm {arm.name!r} has no configuration labels (shoulder, wrist, redundant joint)"
         )
     return arm.shoulder.joint, arm.wrist.joint, arm.redundant_joint
@@ -69,19 +70,20 @@ def jacobian_minor(q: ArrayLike | State, joint: int | None = None, *, arm: Arm |
     arm's redundant joint, for YuMi 3: ``det J_-3``, ABB's third configuration boundary).
 
     J in the seed's screw form ``[angular; linear]`` about the base origin, linear rows divided by
-    the arm's characteristic length (:func:`yumi_pin.dimensionless_jacobian`), so it is dimensionless.
+    the arm's characteristic length (:func:`yumi_pin.kinematics.dimensionless_jacobian`), so it is
+    dimensionless.
     Needs a 7-joint arm (the minor is then 6x6). A minor below :data:`yumi_pin.tolerances.MINOR_ZERO`
     in size is rounding and is returned as 0.0.
     """
     state = as_state(q, arm)
     if state.arm.nq != 7:
-        raise ValueError(
+        raise InputError(
             f"a 6x6 minor of J needs a 7-joint arm; the arm {state.arm.name!r} has {state.arm.nq}"
         )
     if joint is None:
         joint = _label_joints(state.arm)[2]
     if isinstance(joint, bool) or not isinstance(joint, int | np.integer) or joint not in range(1, 8):
-        raise ValueError(f"joint must be 1..7 (a whole number), got {joint!r}")
+        raise InputError(f"joint must be 1..7 (a whole number), got {joint!r}")
     return resolved(np.linalg.det(np.delete(state.screws, joint - 1, axis=1)), MINOR_ZERO)
 
 

@@ -12,6 +12,7 @@ import itertools
 import numpy as np
 from numpy.typing import ArrayLike
 
+from yumi_pin.errors import InputError
 from yumi_pin.tolerances import RANK_RTOL
 from yumi_pin.validation import real_array, relative
 
@@ -31,10 +32,10 @@ def balanced_screws(screws: ArrayLike) -> np.ndarray:
     column moment, then each column normalised. Their dependencies are those of ``screws``."""
     s = real_array(screws, "screws", "real numbers [angular; linear]")
     if s.ndim != 2 or s.shape[0] != 6 or s.shape[1] == 0:
-        raise ValueError(f"screws must be a 6 x n array [angular; linear], got shape {s.shape}")
+        raise InputError(f"screws must be a 6 x n array [angular; linear], got shape {s.shape}")
     if not np.all(np.isfinite(s)):
         column = int(np.argwhere(~np.isfinite(s))[0][1])
-        raise ValueError(f"screws must be finite numbers; screw {column + 1} is {s[:, column].tolist()}")
+        raise InputError(f"screws must be finite numbers; screw {column + 1} is {s[:, column].tolist()}")
     top = float(np.max(np.abs(s)))
     if top == 0.0 or not 1e-150 < top < 1e150:
         # Scale first, so the norms below neither underflow to 0 nor overflow (1e-300 or 1e300
@@ -44,7 +45,7 @@ def balanced_screws(screws: ArrayLike) -> np.ndarray:
         s /= float(np.max(np.linalg.norm(s[:3], axis=0))) or 1.0
     norms = np.linalg.norm(s, axis=0)
     if np.any(norms == 0):
-        raise ValueError(f"screw {int(np.flatnonzero(norms == 0)[0]) + 1} is the zero screw: it has no axis")
+        raise InputError(f"screw {int(np.flatnonzero(norms == 0)[0]) + 1} is the zero screw: it has no axis")
     return stacked_balanced(s[None])[0]
 
 

@@ -40,6 +40,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.geometry import cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics.model import memo
@@ -275,7 +276,7 @@ def distance_to_singular(q: ArrayLike, *, thorough: bool = False, arm: Arm | Non
     a lower bound). See :class:`SingularBracket`."""
     arm = resolve(arm)
     if not isinstance(thorough, bool | np.bool_):
-        raise ValueError(f"thorough must be True or False, got {thorough!r}")
+        raise InputError(f"thorough must be True or False, got {thorough!r}")
     stack, single = pose_stack(q, arm)
     x, found, d = nearest_found(stack, arm, thorough=bool(thorough))
     nearest = np.where(found[:, None], landing(x) if x.size else x, np.nan)

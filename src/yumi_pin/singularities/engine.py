@@ -26,6 +26,7 @@ import numpy as np
 
 import yumi_pin.tolerances as tl
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.kinematics.stacked import joint_stack, stacked_screws
 from yumi_pin.singularities.dependencies import stacked_balanced, stacked_circuits, stacked_rank
@@ -73,7 +74,7 @@ def _evaluate(arm: Arm, x: np.ndarray) -> tuple[np.ndarray, list[list[tuple[int,
 def refuse_short(arm: Arm) -> None:
     """``ValueError`` for an arm of fewer than six joints: it is never of rank 6."""
     if arm.nq < 6:
-        raise ValueError(
+        raise InputError(
             f"classification needs six joints or more; the arm {arm.name!r} has {arm.nq}, "
             "so it is never of rank 6"
         )

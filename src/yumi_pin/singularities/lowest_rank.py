@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.geometry import cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics.stacked import stacked_screws
@@ -143,20 +144,20 @@ def _joint_numbers(joints: Iterable[int] | None, arm: Arm) -> tuple[int, ...]:
     if joints is None:
         return tuple(range(1, n + 1))
     if isinstance(joints, str | bytes) or not isinstance(joints, Iterable):
-        raise ValueError(f"joints must be a sequence of joint numbers 1..{n}, got {joints!r}")
+        raise InputError(f"joints must be a sequence of joint numbers 1..{n}, got {joints!r}")
     items = list(joints)
     for j in items:
         if not _whole(j):
-            raise ValueError(f"joints must be whole joint numbers 1..{n}, got {j!r}")
+            raise InputError(f"joints must be whole joint numbers 1..{n}, got {j!r}")
     numbers = [int(j) for j in items]
     bad = [j for j in numbers if not 1 <= j <= n]
     if bad:
-        raise ValueError(f"joint {bad[0]} is out of range: the arm {arm.name!r} has joints 1..{n}")
+        raise InputError(f"joint {bad[0]} is out of range: the arm {arm.name!r} has joints 1..{n}")
     twice = sorted({j for j in numbers if numbers.count(j) > 1})
     if twice:
-        raise ValueError(f"joints must differ: {', '.join(map(str, twice))} given more than once")
+        raise InputError(f"joints must differ: {', '.join(map(str, twice))} given more than once")
     if len(numbers) < 2:
-        raise ValueError(f"joints must name at least 2 joints (one screw has rank 1), got {numbers}")
+        raise InputError(f"joints must name at least 2 joints (one screw has rank 1), got {numbers}")
     return tuple(sorted(numbers))
 
 
@@ -261,7 +262,7 @@ def _descend(
 
 def _check(name: str, value: object, least: int) -> int:
     if not _whole(value) or int(value) < least:
-        raise ValueError(f"{name} must be a whole number >= {least}, got {value!r}")
+        raise InputError(f"{name} must be a whole number >= {least}, got {value!r}")
     return int(value)
 
 
@@ -314,7 +315,7 @@ def lowest_rank(
     starts = _check("starts", starts, 1)
     seed = _check("seed", seed, 0)
     if not isinstance(within_limits, bool | np.bool_):
-        raise ValueError(f"within_limits must be True or False, got {within_limits!r}")
+        raise InputError(f"within_limits must be True or False, got {within_limits!r}")
     within_limits = bool(within_limits)
     cols = np.array(numbers) - 1
     rng = np.random.default_rng(seed)

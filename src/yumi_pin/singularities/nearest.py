@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError
 from yumi_pin.kinematics import State
 from yumi_pin.kinematics.stacked import stacked_screws
 from yumi_pin.kinematics.state import arm_and_q, brackets
@@ -96,7 +97,7 @@ def _circuit_equations(arm: Arm, joints: np.ndarray, used: np.ndarray):
 
 def _corank(corank: object) -> int:
     if isinstance(corank, bool) or corank not in (1, 2):
-        raise ValueError(f"corank must be 1 or 2, got {corank!r}")
+        raise InputError(f"corank must be 1 or 2, got {corank!r}")
     return int(corank)
 
 

@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
+from yumi_pin.errors import InputError, MissingExtraError
 from yumi_pin.kinematics.stacked import joint_stack
 from yumi_pin.singularities import kernels
 from yumi_pin.singularities.bounds import screen_bound
@@ -51,12 +52,12 @@ def engine_of(engine: str, poses: int | None = None) -> str:
     ``"numba"`` or ``"numpy"``; ``ValueError`` for an unknown name, ``ImportError`` for ``"numba"``
     without numba. ``"auto"`` is numba when it is installed and ``poses >= COMPILED_MIN``."""
     if engine not in ENGINES:
-        raise ValueError(f"unknown engine {engine!r}; use one of {', '.join(ENGINES)}")
+        raise InputError(f"unknown engine {engine!r}; use one of {', '.join(ENGINES)}")
     if engine == "auto":
         large = poses is None or poses >= COMPILED_MIN
         return "numba" if large and kernels.have_numba() else "numpy"
     if engine == "numba" and not kernels.have_numba():
-        raise ImportError("the numba engine needs numba: pip install 'yumi-pin[fast]'")
+        raise MissingExtraError("the numba engine", "numba", "fast")
     return engine
 
 
@@ -73,7 +74,7 @@ def _chunk(chunk: int | None, engine: str) -> int:
     if chunk is None:
         return 1_000_000 if engine == "numba" else CHUNK
     if isinstance(chunk, bool) or not isinstance(chunk, int | np.integer) or chunk < 1:
-        raise ValueError(f"chunk must be a positive whole number of poses, got {chunk!r}")
+        raise InputError(f"chunk must be a positive whole number of poses, got {chunk!r}")
     return int(chunk)
 
 
@@ -104,7 +105,7 @@ def screen(
     """
     arm = resolve(arm)
     if arm.nq < 6:
-        raise ValueError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
+        raise InputError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
     t = tolerance(tol, tol_deg)
     engine_of(engine, 0)  # an unknown name is refused before the poses are read
     stack, single = pose_stack(q, arm)
@@ -138,7 +139,7 @@ def clearance(
     """
     arm = resolve(arm)
     if arm.nq < 6:
-        raise ValueError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
+        raise InputError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
     engine_of(engine, 0)
     refine_below = non_negative(refine_below, "refine_below", "radians")
     stack, single = pose_stack(q, arm)

@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
+from yumi_pin.errors import InputError
 from yumi_pin.geometry import Line
 from yumi_pin.kinematics import State, as_state
 from yumi_pin.singularities.dependencies import screw_rank
@@ -98,7 +99,7 @@ def lost_motion(
     if rank is not None and (
         isinstance(rank, bool) or not isinstance(rank, int | np.integer) or not 0 <= rank <= 6
     ):
-        raise ValueError(f"rank must be a whole number 0..6, got {rank!r}")
+        raise InputError(f"rank must be a whole number 0..6, got {rank!r}")
     rank = screw_rank(s) if rank is None else rank
     u, _, _ = np.linalg.svd(s)
     out = []

@@ -7,6 +7,8 @@ import subprocess
 import tempfile
 from pathlib import Path
 
+from yumi_pin.errors import ToolError
+
 __all__ = ["CHROMIUM_FLAGS", "find_chromium", "screenshot"]
 
 
@@ -39,7 +41,7 @@ def screenshot(
     Raises RuntimeError when no Chromium is found or it fails."""
     exe = find_chromium()
     if exe is None:
-        raise RuntimeError("no Chromium found on PATH (on Debian: apt-get install chromium)")
+        raise ToolError("no Chromium found on PATH (on Debian: apt-get install chromium)")
     png = Path(png).resolve()
     url = page if str(page).startswith(("http://", "https://")) else Path(page).resolve().as_uri()
     with tempfile.TemporaryDirectory(prefix="yumi-pin-chromium-") as profile:
@@ -55,7 +57,7 @@ def screenshot(
         try:
             done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, check=False)
         except subprocess.TimeoutExpired:
-            raise RuntimeError(f"chromium took longer than {timeout:g} s to photograph {url}") from None
+            raise ToolError(f"chromium took longer than {timeout:g} s to photograph {url}") from None
     if done.returncode != 0 or not png.exists():
-        raise RuntimeError(f"chromium failed (exit {done.returncode}): {done.stderr.strip()[-500:]}")
+        raise ToolError(f"chromium failed (exit {done.returncode}): {done.stderr.strip()[-500:]}")
     return png

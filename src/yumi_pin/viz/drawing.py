@@ -9,6 +9,7 @@ import warnings
 
 import numpy as np
 
+from yumi_pin.errors import InputError
 from yumi_pin.kinematics import load_models
 from yumi_pin.viz.layout import place_labels, scene_camera
 from yumi_pin.viz.scene import Item, Scene
@@ -89,7 +90,7 @@ def _draw_item(vis, it: Item) -> None:
         pose[:3, :3] = np.diag([it.size * aspect, it.size, 1.0])
         pose[:3, 3] = it.points[0]
     else:
-        raise ValueError(f"unknown item kind {it.kind!r}")
+        raise InputError(f"unknown item kind {it.kind!r}")
     node.set_transform(pose)
 
 

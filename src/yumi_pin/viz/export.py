@@ -8,6 +8,7 @@ import warnings
 from collections.abc import Iterable
 from pathlib import Path
 
+from yumi_pin.errors import InputError, ToolError
 from yumi_pin.files import output_file, output_folder, write_text
 from yumi_pin.viz.browser import find_chromium, screenshot
 from yumi_pin.viz.drawing import draw
@@ -86,11 +87,11 @@ def write_gallery(
     chosen = list(FIGURES) if names is None else list(dict.fromkeys(n.lower() for n in names))
     for n in chosen:
         if n not in FIGURES:
-            raise ValueError(f"no figure {n!r}; the figures are: {', '.join(FIGURES)}")
+            raise InputError(f"no figure {n!r}; the figures are: {', '.join(FIGURES)}")
     if thumbnails is None:
         thumbnails = find_chromium() is not None
     elif thumbnails and find_chromium() is None:
-        raise RuntimeError("thumbnails need Chromium on PATH (on Debian: apt-get install chromium)")
+        raise ToolError("thumbnails need Chromium on PATH (on Debian: apt-get install chromium)")
     out.mkdir(parents=True, exist_ok=True)
     written, entries = [], []
     with MeshcatServer() as server:

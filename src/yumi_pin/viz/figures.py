@@ -11,6 +11,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
+from yumi_pin.errors import InputError
 from yumi_pin.geometry import LineRelation, meeting_point
 from yumi_pin.kinematics import State, as_state, singular_value_ratio
 from yumi_pin.redundancy import CONVENTIONS, arm_angle_geometry
@@ -281,5 +282,5 @@ def figure(name: str) -> Scene:
     """The scene of one gallery figure: ``"fig2a"`` .. ``"fig2i"``, ``"fig3"``, ``"fig4"``, ``"unlisted"``."""
     build = FIGURES.get(name.lower())
     if build is None:
-        raise ValueError(f"no figure {name!r}; the figures are: {', '.join(FIGURES)}")
+        raise InputError(f"no figure {name!r}; the figures are: {', '.join(FIGURES)}")
     return build()

@@ -137,7 +137,7 @@ def relation_color(k: int) -> int:
 
 
 def relation_items(relations: list[LineRelation], lines: tuple[Line, ...]) -> tuple[Item, ...]:
-    """The points, planes and lines of each relation (:func:`yumi_pin.describe`), in the base frame
+    """The points, planes and lines of each relation (:func:`yumi_pin.geometry.describe`), in the base frame
     (metres), in the colour ``COLORS["relation k"]``: common points and A, B as dots, planes of
     pencils and coplanar lines as translucent squares, common lines, regulus transversals and the two
     lines of a five-line condition as segments reaching the axes they meet. ``lines`` are the joint
@@ -171,8 +171,8 @@ def relation_items(relations: list[LineRelation], lines: tuple[Line, ...]) -> tu
 
 
 def wrench_items(wrenches: Iterable[Wrench], near: ArrayLike) -> tuple[Item, ...]:
-    """The lost-motion wrenches (:func:`yumi_pin.lost_motion`) as segments on their axes, centred at
-    the point of each axis nearest ``near`` (e.g. the WCP), labelled with the pitch; a pure moment
+    """The lost-motion wrenches (:func:`yumi_pin.singularities.lost_motion`) as segments on their axes,
+    centred at the point of each axis nearest ``near`` (e.g. the WCP), labelled with the pitch; a pure moment
     (no axis) as a segment from ``near`` along the moment."""
     near = np.asarray(near, dtype=float)
     out = []

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from yumi_pin.arms import Arm
+from yumi_pin.errors import UnknownNameError
 from yumi_pin.geometry import Line
 from yumi_pin.singularities import Classification
 
@@ -112,7 +113,7 @@ class Scene:
         for it in self.items:
             if it.path == path:
                 return it
-        raise KeyError(path)
+        raise UnknownNameError(path)
 
     def paths(self, prefix: str = "") -> list[str]:
         """Paths of the items, those starting with ``prefix``."""

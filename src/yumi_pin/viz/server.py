@@ -8,6 +8,8 @@ import io
 import threading
 import warnings
 
+from yumi_pin.errors import ToolError
+
 with warnings.catch_warnings():  # pyzmq's DeprecationWarning on meshcat's import (meshcat 0.3.2)
     warnings.simplefilter("ignore", DeprecationWarning)
     import meshcat
@@ -66,7 +68,7 @@ class MeshcatServer:
         self._thread.start()
         ready.wait()
         if "error" in box:
-            raise RuntimeError(f"could not start a meshcat server: {box['error']}")
+            raise ToolError(f"could not start a meshcat server: {box['error']}")
         self._bridge = box["bridge"]
         self._clients: list = []
         self.zmq_url: str = self._bridge.zmq_url

@@ -22,6 +22,7 @@ from yumi_pin.arms.arm import Arm
 from yumi_pin.arms.catalogue import CaseCatalogue
 from yumi_pin.arms.dh import DHRow
 from yumi_pin.arms.parts import ArmAngleSpec, CoincidentAxes, Joint
+from yumi_pin.errors import InputError
 
 __all__ = [
     "CASES_FILE",
@@ -158,7 +159,7 @@ def variant(name: str = "yumi_variant", **dimensions: float) -> Arm:
     known = {f.name for f in fields(Dimensions)}
     unknown = sorted(set(dimensions) - known)
     if unknown:
-        raise ValueError(f"unknown dimension(s) {', '.join(unknown)}; Table 1 has {', '.join(sorted(known))}")
+        raise InputError(f"unknown dimension(s) {', '.join(unknown)}; Table 1 has {', '.join(sorted(known))}")
     dims = Dimensions(**{**{k: getattr(DIMENSIONS, k) for k in known}, **dimensions})
     return Arm(
         name=name,
