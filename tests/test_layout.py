@@ -133,3 +133,49 @@ def test_the_public_api():
     assert yumi_pin.CASES["B1b"] == ((5, 7), (1, 3)) and yumi_pin.DIMENSIONS.f == yumi_pin.YUMI.length
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         yumi_pin.nope  # noqa: B018
+
+
+def _import_graph() -> dict[str, set[str]]:
+    """Every module of the package and the package modules it imports, anywhere in its code
+    (function-level imports included): ``from yumi_pin.a import b`` is an edge to ``yumi_pin.a.b``
+    where that is a module, else to ``yumi_pin.a``."""
+    names = {}
+    for path in MODULES:
+        rel = path.relative_to(SRC).with_suffix("")
+        parts = rel.parts[:-1] if rel.name == "__init__" else rel.parts
+        names[path] = ".".join(("yumi_pin", *parts))
+    known = set(names.values())
+    graph: dict[str, set[str]] = {}
+    for path, name in names.items():
+        edges = graph.setdefault(name, set())
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("yumi_pin"):
+                for alias in node.names:
+                    sub = f"{node.module}.{alias.name}"
+                    edges.add(sub if sub in known else node.module)
+            elif isinstance(node, ast.Import):
+                edges |= {a.name for a in node.names if a.name.startswith("yumi_pin")}
+        edges.discard(name)
+        edges &= known
+    return graph
+
+
+def test_no_import_circles():
+    graph = _import_graph()
+    graph.pop("yumi_pin", None)  # the top level imports the API from everything below it
+    cycles = []
+    state: dict[str, int] = {}
+
+    def visit(node: str, stack: list[str]) -> None:
+        state[node] = 1
+        for nxt in sorted(graph.get(node, ())):
+            if state.get(nxt) == 1:
+                cycles.append(stack[stack.index(nxt) :] + [nxt])
+            elif nxt not in state:
+                visit(nxt, [*stack, nxt])
+        state[node] = 2
+
+    for node in sorted(graph):
+        if node not in state:
+            visit(node, [node])
+    assert not cycles, "import circles: " + "; ".join(" -> ".join(c) for c in cycles)

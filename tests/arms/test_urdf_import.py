@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 import yumi_pin.arms
 from yumi_pin import YUMI, Arm
-from yumi_pin.arms import URDFImportError, arm_from_urdf
+from yumi_pin.arms import URDFImportError
 from yumi_pin.kinematics.model import arm_model
 
 REPO = Path(__file__).resolve().parents[2]
@@ -344,7 +344,7 @@ def test_parallel_coincident_and_intersecting_axes(tmp_path, rng):
 def test_repeatable_and_picklable(tmp_path):
     path = write(tmp_path, robot("skewed", SKEWED))
     arm = Arm.from_urdf(path)
-    again = arm_from_urdf(str(path))
+    again = Arm.from_urdf(str(path))
     assert again == arm and hash(again) == hash(arm)
     copy = pickle.loads(pickle.dumps(arm))
     assert copy == arm and hash(copy) == hash(arm)

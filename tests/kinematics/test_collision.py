@@ -17,7 +17,8 @@ import yumi_pin
 import yumi_pin.kinematics
 from yumi_pin import IIWA, YUMI, within_limits
 from yumi_pin.kinematics import SRDF_PATH, arm_model
-from yumi_pin.kinematics.collision import collision_model, disabled_pairs, link_pairs, self_collision
+from yumi_pin.kinematics.collision import collision_model, self_collision
+from yumi_pin.kinematics.link_pairs import disabled_pairs, link_pairs
 from yumi_pin.kinematics.srdf import REFERENCE, read_disabled_pairs, srdf_string, write_srdf
 from yumi_pin.seed import paper_examples
 

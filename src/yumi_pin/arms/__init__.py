@@ -11,7 +11,7 @@ from yumi_pin.arms.iiwa import IIWA
 from yumi_pin.arms.parts import ArmAngleSpec, CoincidentAxes, Joint
 from yumi_pin.arms.registry import ARMS, resolve
 from yumi_pin.arms.urdf import urdf_string, write_urdf
-from yumi_pin.arms.urdf_import import URDFImportError, arm_from_urdf
+from yumi_pin.arms.urdf_import import URDFImportError
 from yumi_pin.arms.yumi import YUMI
 
 __all__ = [
@@ -26,7 +26,6 @@ __all__ = [
     "DHRow",
     "Joint",
     "URDFImportError",
-    "arm_from_urdf",
     "dh_frames",
     "dh_head",
     "dh_tail",

@@ -29,6 +29,7 @@ from yumi_pin.arms.parts import (
     CoincidentAxes,
     Joint,
 )
+from yumi_pin.arms.urdf_import import import_chain
 from yumi_pin.errors import InputError, UnknownFrameError
 from yumi_pin.immutable import read_only
 from yumi_pin.validation import joint_stack, joint_vector, non_negative
@@ -250,7 +251,7 @@ class Arm:
         cls, path, base: str | None = None, tip: str | None = None, *, name: str | None = None
     ) -> Arm:
         """An arm (DH form) of the serial chain from link ``base`` to link ``tip`` of the URDF file
-        ``path``, read by Pinocchio's parser: :func:`yumi_pin.arms.urdf_import.arm_from_urdf`.
+        ``path``, read by Pinocchio's parser: :func:`yumi_pin.arms.urdf_import.import_chain`.
 
         Joint i's signed URDF axis is the z axis of F_(i-1), so joint values (rad) are the URDF's.
         F0 is the base link when its z axis lies on axis 1, F_n the tip link when its z axis lies on
@@ -259,12 +260,10 @@ class Arm:
         :meth:`urdf_tip_in_base` gives the tip link in the base link. Kept from the file: joint
         names, limits (continuous joints: -2 pi .. 2 pi) and speeds; other joints of the file are held
         at Pinocchio's neutral configuration. Default base: the root link; default tip: the end of
-        the one chain of revolute joints (see ``arm_from_urdf``). Lengths in metres, angles in
+        the one chain of revolute joints (see ``import_chain``). Lengths in metres, angles in
         radians. Raises ``URDFImportError`` (a ``ValueError``) naming the file and the problem.
         """
-        from yumi_pin.arms.urdf_import import arm_from_urdf  # lazily: that module imports this one
-
-        return arm_from_urdf(path, base, tip, name=name)
+        return import_chain(path, base, tip, name=name, from_dh=cls.from_dh)
 
     @classmethod
     def from_dh(

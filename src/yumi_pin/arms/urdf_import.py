@@ -1,4 +1,4 @@
-"""Import an arm from a serial chain of a URDF file: :func:`arm_from_urdf` (also ``Arm.from_urdf``).
+"""Import an arm from a serial chain of a URDF file: :meth:`yumi_pin.Arm.from_urdf` (:func:`import_chain`).
 
 ``xml.etree.ElementTree`` reads the tree (links, joint types, mimic tags; malformed XML is reported
 with its line), Pinocchio's URDF parser (fixed base) every number: placements, signed axes, limits,
@@ -31,19 +31,20 @@ import tempfile
 import threading
 import xml.etree.ElementTree as ET
 from collections import namedtuple
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
+from typing import TypeVar
 
 import numpy as np
 import pinocchio as pin
 
-from yumi_pin.arms.arm import Arm
 from yumi_pin.arms.dh import DHRow, dh_frames
 from yumi_pin.arms.parts import VELOCITY_PLACEHOLDER
 from yumi_pin.errors import InputError
 from yumi_pin.files import input_file
 
-__all__ = ["URDFImportError", "arm_from_urdf"]
+__all__ = ["URDFImportError", "import_chain"]
 
 _PARALLEL = 1e-9  # sine of the angle between two axes below which they are parallel
 _ON_LINE = 5e-14  # m (and of a unit vector): a frame's z axis on a joint axis; coincident axes
@@ -51,6 +52,7 @@ _SNAP = 5e-14  # DH numbers below are 0, angles this near a multiple of pi/2 are
 _DEGENERATE_X = 1e-6  # B's x axis this close to axis 1 cannot give F0's x axis; B's y axis does
 _SELF_CHECK = 1e-9  # m (per m of reach) and of a rotation's entries: the arm against Pinocchio's model
 _SHOWN = 20  # link names listed in an error
+T = TypeVar("T")
 _REVOLUTE = ("revolute", "continuous")
 _STDERR_LOCK = threading.Lock()
 
@@ -320,10 +322,17 @@ def _limits(model: pin.Model, chain: list[_Joint], ids: list[int]) -> tuple[list
     return lower, upper, speed
 
 
-def arm_from_urdf(
-    path: str | os.PathLike, base: str | None = None, tip: str | None = None, *, name: str | None = None
-) -> Arm:
-    """An :class:`Arm` (DH form) of the serial chain from link ``base`` to link ``tip`` of a URDF file.
+def import_chain(
+    path: str | os.PathLike,
+    base: str | None = None,
+    tip: str | None = None,
+    *,
+    name: str | None = None,
+    from_dh: Callable[..., T],
+) -> T:
+    """The arm (DH form, made by ``from_dh``: :meth:`yumi_pin.Arm.from_dh`, which
+    :meth:`yumi_pin.Arm.from_urdf` hands in, so this module does not import the arm's) of the serial
+    chain from link ``base`` to link ``tip`` of a URDF file.
 
     ``base`` defaults to the URDF's root link. ``tip`` defaults to the end of the one chain of
     revolute joints: from ``base`` walk down while exactly one child's subtree holds revolute or
@@ -373,7 +382,7 @@ def arm_from_urdf(
     )
     comment = "- ".join(comment.split("--"))  # an XML comment must not hold "--"
     try:
-        arm = Arm.from_dh(
+        arm = from_dh(
             name if name is not None else robot,
             rows,
             *_limits(model, chain, ids),

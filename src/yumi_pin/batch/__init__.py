@@ -8,7 +8,8 @@
   by pose, the full analysis only where screening flags a pose;
 - :func:`check_path`: a joint trajectory checked sample by sample, with its segments near a
   singular pose, its configuration changes and arm-angle jumps (:class:`PathReport`);
-- :mod:`yumi_pin.batch.distributed`: the same on a Dask array, across processes or machines.
+- :func:`yumi_pin.batch.classification.classify_dask`: the same on a Dask array, across processes
+  or machines (``classify_batch`` and ``check_path`` take one too).
 
 Batched kinematics (``fk``, ``jacobian``, ``joint_axes``, ``arm_angle``, ``config_label`` on an
 (N, n) stack) live with the per-pose functions. Joint values in radians.

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.batch.classification import BatchClassification, classify_batch
+from yumi_pin.batch.classification import BatchClassification, classify_batch, classify_dask
 from yumi_pin.errors import InputError
 from yumi_pin.immutable import read_only
 from yumi_pin.redundancy.stacked import stacked_arm_angle
@@ -228,8 +228,6 @@ def check_path(
     tol = tolerance(tol, tol_deg)
     jump = non_negative(jump, "jump", "radians")
     if type(q).__module__.startswith("dask."):
-        from yumi_pin.batch.distributed import classify_dask
-
         result = classify_dask(q, tol=tol, arm=arm, engine=engine)
         stack = np.array(result.q)
     else:

@@ -10,7 +10,6 @@ import argparse
 import importlib.util
 import math
 import re
-from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -32,7 +31,6 @@ __all__ = [
     "arm_of",
     "fixed",
     "non_negative",
-    "parse_pose",
     "parse_reference",
     "port",
     "reference_label",
@@ -59,41 +57,6 @@ class Parser(argparse.ArgumentParser):
 
     def error(self, message: str) -> None:  # type: ignore[override]
         self.exit(2, f"{self.prog}: error: {one_line(message)} (see {self.prog} --help)\n")
-
-
-def parse_pose(values: Sequence[str], radians: bool, arm: Arm = YUMI, abb: bool = False) -> np.ndarray:
-    """Joint values typed on the command line (degrees, or radians with ``radians``) as radians in
-    chain order (YuMi: the seed's q1..q7). With ``abb`` they are typed in ABB's order: axes 1..6,
-    then axis 7 (``rax_1``..``rax_6``, ``eax_a``; YuMi's q1 q2 q4 q5 q6 q7 q3)."""
-    from yumi_pin.cli.joint_order import JointOrder, read_abb  # it imports this module
-
-    unit = "radians" if radians else "degrees"
-    n = arm.nq
-    order = JointOrder(arm, abb)
-    names = order.names
-    what = f"in ABB's order ({order.span})" if abb else f"q1..q{n}"
-    if len(values) != n:
-        raise UsageError(f"a pose is {n} joint values {what} in {unit}, got {len(values)}")
-    numbers = []
-    for name, text in zip(names, values, strict=True):
-        try:
-            numbers.append(float(text))
-        except ValueError:
-            raise UsageError(f"{name}: {text!r} is not a number") from None
-    if abb:
-        bad = [f"{name}={v}" for name, v in zip(names, numbers, strict=True) if not math.isfinite(v)]
-        if bad:
-            raise UsageError(f"a pose must be {n} finite numbers, got {', '.join(bad)}")
-    for name, v in zip(names, numbers, strict=True):
-        if math.isfinite(v) and abs(v) > joint_bound(radians):
-            raise UsageError(too_large(name, v, radians))
-    if abb:
-        numbers = read_abb(np.array(numbers), arm).tolist()
-    q = np.array(numbers) if radians else np.radians(numbers)
-    try:
-        return arm.joint_vector(q)
-    except ValueError as exc:
-        raise UsageError(str(exc)) from None
 
 
 def joint_bound(radians: bool) -> float:

@@ -10,10 +10,11 @@ import argparse
 
 import numpy as np
 
-from yumi_pin.cli.args import add_arm, arm_of, fixed, parse_pose
-from yumi_pin.cli.joint_order import JointOrder, add_joint_values
+from yumi_pin.cli.args import add_arm, arm_of, fixed
+from yumi_pin.cli.joint_order import JointOrder
 from yumi_pin.cli.json_output import dumps
 from yumi_pin.cli.limits import check_limits
+from yumi_pin.cli.pose_args import add_joint_values, parse_pose
 from yumi_pin.kinematics.collision import checked_pairs, self_collision
 from yumi_pin.kinematics.model import srdf_path
 

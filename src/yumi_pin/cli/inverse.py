@@ -21,7 +21,6 @@ from yumi_pin.cli.args import (
     add_arm,
     add_reference,
     arm_of,
-    parse_pose,
     parse_reference,
 )
 from yumi_pin.cli.inverse_output import (
@@ -32,8 +31,9 @@ from yumi_pin.cli.inverse_output import (
     print_solutions,
     solution_report,
 )
-from yumi_pin.cli.joint_order import JointOrder, add_abb, add_joint_values
+from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.cli.limits import check_limits
+from yumi_pin.cli.pose_args import add_joint_values, parse_pose
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.inverse import arm_angle_map, best_arm_angle, escape, ik
 from yumi_pin.inverse.rapid import RapidError, parse_jointtarget, parse_robtarget

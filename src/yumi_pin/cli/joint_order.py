@@ -20,7 +20,7 @@ from yumi_pin.arms import Arm
 from yumi_pin.cli.args import UsageError
 from yumi_pin.kinematics.joints import abb_axis_names, from_abb_order
 
-__all__ = ["ABB_HELP", "JointOrder", "abb_names", "add_abb", "add_joint_values", "read_abb"]
+__all__ = ["ABB_HELP", "JointOrder", "abb_names", "add_abb", "read_abb"]
 
 #: ``--abb``'s help, shared by every command that takes or prints joint values.
 ABB_HELP = (
@@ -34,26 +34,6 @@ ABB_HELP = (
 def add_abb(p: argparse.ArgumentParser, help: str = ABB_HELP) -> None:
     """``--abb``: joint values typed (and printed) in ABB's axis order."""
     p.add_argument("--abb", action="store_true", help=help)
-
-
-def add_joint_values(
-    p: argparse.ArgumentParser,
-    rad_help: str = "joint values are in radians",
-    abb_help: str = ABB_HELP,
-) -> None:
-    """The joint values a command takes: positional ``Q``s (negative numbers allowed), ``--rad``,
-    ``--abb`` and ``--strict-limits``; :func:`yumi_pin.cli.args.parse_pose` reads them and
-    :func:`yumi_pin.cli.limits.check_limits` says whether they are within the joint limits."""
-    from yumi_pin.cli.args import accept_negative_numbers
-    from yumi_pin.cli.limits import add_strict_limits
-
-    accept_negative_numbers(p)
-    p.add_argument(
-        "q", nargs="*", metavar="Q", help="q1..q7 (degrees; radians with --rad; ABB's order with --abb)"
-    )
-    p.add_argument("--rad", action="store_true", help=rad_help)
-    add_abb(p, abb_help)
-    add_strict_limits(p)
 
 
 def abb_names(arm: Arm) -> tuple[str, ...]:

@@ -18,13 +18,13 @@ from yumi_pin.arms import YUMI
 from yumi_pin.cli.args import (
     add_reference,
     fixed,
-    parse_pose,
     parse_reference,
     reference_label,
 )
-from yumi_pin.cli.joint_order import JointOrder, add_joint_values
+from yumi_pin.cli.joint_order import JointOrder
 from yumi_pin.cli.json_output import dumps
 from yumi_pin.cli.limits import check_limits
+from yumi_pin.cli.pose_args import add_joint_values, parse_pose
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.geometry import matrix_to_quaternion, matrix_to_rpy
 from yumi_pin.kinematics import State

@@ -13,6 +13,7 @@ import numpy as np
 
 from yumi_pin.arms import Arm
 from yumi_pin.cli.args import UsageError, fixed, one_line
+from yumi_pin.cli.joint_order import JointOrder
 
 __all__ = [
     "add_strict_limits",
@@ -73,8 +74,6 @@ def flush_warnings(args: argparse.Namespace) -> None:
 
 def _names(args: argparse.Namespace, arm: Arm) -> tuple[str, ...]:
     """The joints by name: ``q3``, or with ``--abb`` ``q3 = ABB eax_a``."""
-    from yumi_pin.cli.joint_order import JointOrder  # it imports this module
-
     order = JointOrder(arm, bool(getattr(args, "abb", False)))
     return tuple(order.joint(i) for i in range(arm.nq))
 

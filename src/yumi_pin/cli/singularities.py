@@ -6,12 +6,13 @@ import argparse
 
 import numpy as np
 
-from yumi_pin.cli.args import UsageError, add_arm, add_tol, arm_of, fixed, parse_pose, scientific
+from yumi_pin.cli.args import UsageError, add_arm, add_tol, arm_of, fixed, scientific
 from yumi_pin.cli.batch import add_batch_options, classify_file
 from yumi_pin.cli.batch_output import FORMATS
-from yumi_pin.cli.joint_order import JointOrder, add_joint_values
+from yumi_pin.cli.joint_order import JointOrder
 from yumi_pin.cli.json_output import dumps
 from yumi_pin.cli.limits import check_limits
+from yumi_pin.cli.pose_args import add_joint_values, parse_pose
 from yumi_pin.seed import tables
 from yumi_pin.singularities import Classification, classify
 from yumi_pin.tolerances import RATIO_FLOOR

@@ -17,12 +17,12 @@ from yumi_pin.cli.args import (
     add_tol,
     non_negative,
     one_line,
-    parse_pose,
     parse_reference,
     port,
 )
 from yumi_pin.cli.joint_order import add_abb
 from yumi_pin.cli.limits import add_strict_limits, check_limits, flush_warnings
+from yumi_pin.cli.pose_args import parse_pose
 from yumi_pin.errors import RepresentationSingularityError
 from yumi_pin.files import output_file, output_folder
 from yumi_pin.redundancy import CONVENTIONS

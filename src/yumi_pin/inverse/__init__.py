@@ -17,7 +17,7 @@ from yumi_pin.inverse.maps import (
 )
 from yumi_pin.inverse.reduction import structure
 from yumi_pin.inverse.results import IKResult, IKSolution
-from yumi_pin.inverse.solver import ik
+from yumi_pin.inverse.solutions import ik
 
 __all__ = [
     "ArmAngleInterval",

@@ -23,7 +23,16 @@ from yumi_pin.tolerances import IK_GRID_MARGIN, REPRESENTATION_TOL
 from yumi_pin.validation import finite, real_array
 from yumi_pin.vocabulary import Convention, Reference
 
-__all__ = ["Problem", "as_config", "as_pose", "joint_margin", "prepared", "problem", "representatives"]
+__all__ = [
+    "Prepared",
+    "Problem",
+    "as_config",
+    "as_pose",
+    "joint_margin",
+    "prepared",
+    "problem",
+    "representatives",
+]
 
 
 def as_pose(pose: ArrayLike) -> np.ndarray:
@@ -127,16 +136,27 @@ def _window(p: Problem) -> tuple[np.ndarray, np.ndarray] | None:
     return np.where(short, p.arm.lower, -np.inf), np.where(short, p.arm.upper, np.inf)
 
 
-def prepared(p: Problem):
-    """(structure, target, grid, distance from S to W in m) for the problem's pose, shared by every
-    arm angle; target and grid are None when W is beyond the arm's reach (no solution anywhere)."""
+@dataclass(frozen=True, eq=False)
+class Prepared:
+    """What every arm angle of a :class:`Problem` shares: the arm's ``structure``, the pose's
+    ``target`` and ``grid`` of (q2, q6) starting values (None when the WCP is beyond the arm's reach:
+    no solution anywhere), and ``far``, the distance (m) from the shoulder S to the WCP W."""
+
+    structure: object
+    target: object | None
+    grid: object | None
+    far: float
+
+
+def prepared(p: Problem) -> Prepared:
+    """The :class:`Prepared` parts of the problem's pose."""
     s = structure(p.arm)
     w = p.pose[:3, 3] - s.rows[6].d * (p.pose[:3, :3] @ _z_of_f6(s))
     u = w - s.shoulder_point
     scale = float(np.max(np.abs(u)))
     far = scale * float(np.linalg.norm(u / scale)) if scale > 0 else 0.0  # no overflow at 1e200 m
     if far > s.reach:
-        return s, None, None, far
+        return Prepared(s, None, None, far)
     axis1 = isinstance(p.reference, str) and p.reference == Reference.AXIS1
     t, sine = target(s, p.pose, p.convention == Convention.SEED, p.e_r, axis1)
     if sine < REPRESENTATION_TOL:
@@ -147,7 +167,7 @@ def prepared(p: Problem):
             sine,
             "the line from the shoulder to the WCP is parallel to the reference direction",
         )
-    return s, t, grid(s, t, *_ranges(p), _window(p)), far
+    return Prepared(s, t, grid(s, t, *_ranges(p), _window(p)), far)
 
 
 def _z_of_f6(s) -> np.ndarray:

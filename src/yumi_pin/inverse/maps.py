@@ -25,7 +25,8 @@ from numpy.typing import ArrayLike
 from yumi_pin.arms import Arm
 from yumi_pin.errors import InputError
 from yumi_pin.immutable import ReadOnlyMapping, read_only
-from yumi_pin.inverse.inputs import Problem, prepared, problem
+from yumi_pin.inverse.feasible import MAP_STEP, edge
+from yumi_pin.inverse.inputs import Prepared, Problem, prepared, problem
 from yumi_pin.inverse.results import IKSolution
 from yumi_pin.inverse.search import wrap
 from yumi_pin.inverse.solver import solve
@@ -34,9 +35,6 @@ from yumi_pin.validation import callback, positive
 
 __all__ = ["ArmAngleInterval", "ArmAngleMap", "BestArmAngle", "MapSample", "arm_angle_map", "best_arm_angle"]
 
-#: The default sweep step of the arm angle (rad), and bisection steps that place an interval's ends.
-MAP_STEP = math.radians(2.0)
-EDGE_BISECTIONS = 14
 #: Golden-section steps of :func:`best_arm_angle` (the bracket shrinks by 0.618 each).
 GOLDEN_STEPS = 24
 
@@ -121,10 +119,10 @@ class ArmAngleMap:
         for i in self._of(config):
             if psi in i:
                 return float(psi)
-            for edge in (i.start, i.end):
-                d = abs(float(wrap(edge - psi)))
+            for end in (i.start, i.end):
+                d = abs(float(wrap(end - psi)))
                 if best is None or d < best[0]:
-                    best = (d, float(wrap(edge)))
+                    best = (d, float(wrap(end)))
         return None if best is None else best[1]
 
     def _of(self, config):
@@ -141,20 +139,9 @@ def _best(sols: list[IKSolution], with_distance: bool) -> dict[ConfigLabel, IKSo
     return out
 
 
-def _edge(p: Problem, prep, config, inside: float, outside: float) -> float:
-    """Bisect between a feasible and an infeasible arm angle of ``config`` (None: any): the last
-    feasible one."""
-    for _ in range(EDGE_BISECTIONS):
-        mid = inside + 0.5 * (outside - inside)
-        found = solve(p, prep, float(wrap(mid)))
-        if any(config is None or tuple(s.config) == tuple(config) for s in found):
-            inside = mid
-        else:
-            outside = mid
-    return inside
-
-
-def _sweep(p: Problem, prep, step: float, with_distance: bool, progress: Callable | None) -> ArmAngleMap:
+def _sweep(
+    p: Problem, prep: Prepared, step: float, with_distance: bool, progress: Callable | None
+) -> ArmAngleMap:
     n = max(8, math.ceil(2 * math.pi / step))
     progress = callback(progress)
     psis = -math.pi + 2 * math.pi * np.arange(n) / n
@@ -197,8 +184,8 @@ def _sweep(p: Problem, prep, step: float, with_distance: bool, progress: Callabl
                 j += 1
             lo = psis[order[k]] + (2 * math.pi if order[k] < first_off else 0.0)
             hi = lo + (j - k) * h
-            lo = _edge(p, prep, label, lo, lo - h)
-            hi = _edge(p, prep, label, hi, hi + h)
+            lo = edge(p, prep, label, lo, lo - h)
+            hi = edge(p, prep, label, hi, hi + h)
             shift = -2 * math.pi if lo > math.pi else 0.0
             inside = [s for s in of_label if any(lo <= s.arm_angle + m * 2 * math.pi <= hi for m in (0, 1))]
             intervals.append(_interval(label, lo + shift, hi + shift, False, inside))
@@ -255,40 +242,6 @@ def arm_angle_map(
         raise InputError(f"step must be at most pi/4 rad (45 deg), got {step}")
     p = problem(pose, 0.0, convention, reference, within_limits, config, arm)
     return _sweep(p, prepared(p), step, singular_distance, progress)
-
-
-def nearest_feasible(p: Problem, prep) -> tuple[str, float | None]:
-    """Why :func:`yumi_pin.ik` found nothing, and the nearest arm angle with a solution (or None)."""
-    where = (" with configuration " + str(p.config) if p.config else "") + (
-        " within the joint limits" if p.within_limits else ""
-    )
-    s, _, g, far = prep
-    if g is None:
-        return (
-            f"the pose is out of reach: its wrist centre point is {far * 1e3:.4g} mm from the shoulder, "
-            f"the arm reaches {s.reach * 1e3:.1f} mm at most"
-        ), None
-    limits = " within the joint limits" if p.within_limits else ""
-    if not g.valid.any():
-        return f"the pose is out of reach{limits}: no joint values put tool0 there", None
-    # walk out from the arm angle asked for, both ways, to the first one with a solution
-    n = math.ceil(math.pi / MAP_STEP)
-    for k in range(1, n + 1):
-        edges = []
-        for sign in (1.0, -1.0):  # both sides at this distance: the nearer edge wins
-            psi = p.psi + sign * k * MAP_STEP
-            if solve(p, prep, float(wrap(psi))):
-                edges.append(_edge(p, prep, p.config, psi, psi - sign * MAP_STEP))
-        if edges:
-            nearest = float(wrap(min(edges, key=lambda e: abs(e - p.psi))))
-            return (
-                f"no solution{where} at arm angle {round(math.degrees(p.psi), 4) + 0.0:.4f} deg; the "
-                f"nearest arm angle with one is {round(math.degrees(nearest), 4) + 0.0:.4f} deg",
-                nearest,
-            )
-    if p.config is None:
-        return f"the pose is out of reach{limits}: it has no solution at any arm angle", None
-    return f"the pose has no solution{where} at any arm angle", None
 
 
 @dataclass(frozen=True, eq=False)

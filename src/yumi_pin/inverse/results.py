@@ -6,7 +6,7 @@ Radians and metres, joints in the seed's order, tool0 in the base frame.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -126,18 +126,16 @@ class IKResult(Sequence):
     reference: str | tuple[float, ...]
     within_limits: bool
     config: ConfigLabel | None
-    _problem: object = field(default=None, repr=False)
+    _explain: Callable[[], tuple[str | None, float | None]] | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "pose", read_only(self.pose))
 
     @cached_property
     def _why(self) -> tuple[str | None, float | None]:
-        if self.solutions or self._problem is None:
+        if self.solutions or self._explain is None:
             return None, None
-        from yumi_pin.inverse.maps import nearest_feasible  # the map needs the solver
-
-        return nearest_feasible(*self._problem)
+        return self._explain()
 
     @property
     def reason(self) -> str | None:

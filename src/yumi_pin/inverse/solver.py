@@ -8,16 +8,14 @@ cell that can hold a solution; Newton's method on the seven equations (with the 
 """
 
 import math
-from collections.abc import Sequence
 
 import numpy as np
 import pinocchio as pin
-from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm
 from yumi_pin.errors import ArmAngleError
-from yumi_pin.inverse.inputs import Problem, joint_margin, prepared, problem, representatives
-from yumi_pin.inverse.results import IKResult, IKSolution
+from yumi_pin.inverse.inputs import Prepared, Problem, joint_margin, representatives
+from yumi_pin.inverse.results import IKSolution
 from yumi_pin.inverse.search import roots, wrap
 from yumi_pin.kinematics import State, arm_model
 from yumi_pin.redundancy import arm_angle
@@ -28,7 +26,7 @@ from yumi_pin.tolerances import IK_DUPLICATE_TOL, IK_EXACT_TOL, IK_FAMILY_TOL, R
 #: Members sampled along a continuum of solutions to pick the one with the largest margin.
 FAMILY_SAMPLES = 720
 
-__all__ = ["ik", "solve"]
+__all__ = ["solve"]
 
 
 def _unique(qs: np.ndarray) -> np.ndarray:
@@ -125,9 +123,9 @@ def _solution(q: np.ndarray, p: Problem, psi_target: float, model, data) -> IKSo
     )
 
 
-def solve(p: Problem, prep, psi: float | None = None) -> list[IKSolution]:
+def solve(p: Problem, prep: Prepared, psi: float | None = None) -> list[IKSolution]:
     """All solutions of the prepared problem at the arm angle ``psi`` (default the problem's)."""
-    g = prep[2]  # (structure, target, grid, reach)
+    g = prep.grid
     if g is None:  # beyond the arm's reach
         return []
     psi = p.psi if psi is None else psi
@@ -146,49 +144,3 @@ def solve(p: Problem, prep, psi: float | None = None) -> list[IKSolution]:
         out.append(sol)
     out.sort(key=lambda x: (tuple(-c for c in x.config), tuple(x.q)))
     return out
-
-
-def ik(
-    pose: ArrayLike,
-    arm_angle: float,
-    convention: str = "abb",
-    reference: str | ArrayLike = "z",
-    within_limits: bool = True,
-    config: Sequence[int] | None = None,
-    *,
-    arm: Arm | None = None,
-) -> IKResult:
-    """Every joint solution q with ``fk(q) = pose`` and arm angle ``arm_angle``.
-
-    Args:
-        pose: tool0 in the base frame, 4x4 (metres).
-        arm_angle: radians, in ``convention`` (``"abb"``: RobotStudio's; ``"seed"``: Eqs. 14-15)
-            about ``reference`` (``"z"``, ``"y"``, ``"axis1"`` or a 3-vector; see
-            :func:`yumi_pin.arm_angle`).
-        within_limits: keep only solutions within the joint limits (False: all of them).
-        config: ``(s2, s6, sdet)``, each +1 or -1: keep the solutions with this configuration label
-            (RobotStudio's use of the configuration; :func:`yumi_pin.config_label`).
-        arm: the arm (default YuMi); it must have YuMi's structure (:func:`structure`).
-
-    Returns:
-        An :class:`IKResult`: the solutions, each reproducing the pose and the arm angle to
-        :data:`yumi_pin.tolerances.IK_EXACT_TOL` (1e-10 m and rad); duplicates merged (equal modulo
-        2 pi to :data:`yumi_pin.tolerances.IK_DUPLICATE_TOL`). With none, ``reason`` says why and
-        ``nearest_arm_angle`` names the nearest arm angle that has one.
-
-    Raises:
-        RepresentationSingularityError: the arm angle is undefined for every solution of the pose.
-        ValueError: a malformed pose, arm angle, convention, reference or config.
-    """
-    p = problem(pose, arm_angle, convention, reference, within_limits, config, arm)
-    prep = prepared(p)
-    return IKResult(
-        solutions=tuple(solve(p, prep)),
-        pose=p.pose,
-        arm_angle=p.psi,
-        convention=p.convention,
-        reference=p.reference,
-        within_limits=p.within_limits,
-        config=p.config,
-        _problem=(p, prep),
-    )

@@ -1,6 +1,6 @@
 """The SRDF of an arm, MoveIt's and Pinocchio's companion to the URDF: one planning group (the
 chain from the base link to the flange), the reference posture as the group state ``reference``,
-and the pairs of links collision checking leaves out (:func:`yumi_pin.kinematics.collision.disabled_pairs`).
+and the pairs of links collision checking leaves out (:func:`yumi_pin.kinematics.link_pairs.disabled_pairs`).
 
 For the shipped arms it is generated once and committed beside the URDF (``urdf/<arm>.srdf``;
 ``yumi-pin srdf -o PATH`` writes it, a test checks the committed file is what the generator gives).
@@ -15,7 +15,7 @@ from pathlib import Path
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.files import output_file, write_text
-from yumi_pin.kinematics.collision import MAX_SAMPLES, SAMPLES, DisabledPair, disabled_pairs
+from yumi_pin.kinematics.link_pairs import MAX_SAMPLES, SAMPLES, DisabledPair, disabled_pairs
 from yumi_pin.kinematics.model import srdf_path
 from yumi_pin.validation import whole
 

@@ -42,9 +42,16 @@ from yumi_pin.geometry import cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.kinematics import State, as_state
 from yumi_pin.kinematics.stacked import is_stack
+from yumi_pin.redundancy.conventions import (
+    CONVENTIONS,
+    REFERENCES,
+    convention_of,
+    is_axis1,
+    reference_direction,
+)
+from yumi_pin.redundancy.stacked import angle_formula, stacked_arm_angle
 from yumi_pin.tolerances import REPRESENTATION_TOL, SEED_SIGN_TOL
-from yumi_pin.validation import direction
-from yumi_pin.vocabulary import Convention, Reference
+from yumi_pin.vocabulary import Convention
 
 __all__ = [
     "CONVENTIONS",
@@ -58,41 +65,6 @@ __all__ = [
     "reference_direction",
     "representation_measure",
 ]
-
-#: The two conventions.
-CONVENTIONS: tuple[Convention, ...] = tuple(Convention)
-
-#: Named reference directions (base-frame unit vectors; the world frame is the base frame, and
-#: joint axis 1 is the base z).
-REFERENCES: dict[Reference, tuple[float, float, float]] = {
-    Reference.Z: (0.0, 0.0, 1.0),
-    Reference.Y: (0.0, 1.0, 0.0),
-    Reference.AXIS1: (0.0, 0.0, 1.0),
-}
-
-
-def reference_direction(reference: str | ArrayLike) -> np.ndarray:
-    """The unit reference direction ``e_r`` (base frame): ``"z"``, ``"y"``, ``"axis1"`` or a 3-vector."""
-    if isinstance(reference, str):
-        try:
-            return np.array(REFERENCES[Reference(reference)])
-        except ValueError:
-            raise InputError(
-                f"unknown reference {reference!r}; use one of z, y, axis1 or a 3-vector"
-            ) from None
-    return direction(reference, "a reference direction")
-
-
-def convention_of(convention: str) -> Convention:
-    """``convention`` as a :class:`Convention`; ``ValueError`` naming it otherwise."""
-    try:
-        return Convention(convention)
-    except ValueError:
-        raise InputError(f"unknown arm-angle convention {convention!r}; use 'abb' or 'seed'") from None
-
-
-def _is_axis1(reference: str | ArrayLike) -> bool:
-    return isinstance(reference, str) and reference == Reference.AXIS1
 
 
 @dataclass(frozen=True, eq=False)
@@ -208,7 +180,7 @@ def _checked(q, convention: str, reference, arm) -> tuple[ArmAngleGeometry, Conv
 def _seed_base(g: ArmAngleGeometry, reference: str | ArrayLike) -> tuple[np.ndarray | None, bool]:
     """For the seed's axis 1 with S off axis 1, the vector w its Eq. (15) takes (the WCP from the base
     origin, on axis 1), else None; and whether the seed's plane is the one through axis 1 and W."""
-    if not _is_axis1(reference):
+    if not is_axis1(reference):
         return None, False
     off_axis = float(np.linalg.norm(cross3(g.reference, g.shoulder))) > 1e-12 * max(
         1.0, np.linalg.norm(g.shoulder)
@@ -245,17 +217,10 @@ def arm_angle(
         RepresentationSingularityError: where the angle is undefined (a ``ValueError``; one pose).
     """
     if is_stack(q):
-        from yumi_pin.redundancy.stacked import stacked_arm_angle
-
         return stacked_arm_angle(q, convention, reference, arm=arm)
     g, convention, _ = _checked(q, convention, reference, arm)
-    if convention == Convention.ABB:
-        e = g.e_sw
-        c = cross3(e, g.reference)
-        return float(np.arctan2(-cross3(e, c) @ g.h4, -c @ g.h4))
-    m, _ = _seed_parts(g, reference)
-    n = m / np.linalg.norm(m)
-    return float(np.arctan2(np.sign(g.h4 @ g.reference) * np.linalg.norm(cross3(n, g.h4)), n @ g.h4))
+    # the one formula of both conventions (:func:`yumi_pin.redundancy.stacked.angle_formula`)
+    return float(angle_formula(g.shoulder, g.wcp, g.h4, g.reference, convention, is_axis1(reference)))
 
 
 def _rates(g: ArmAngleGeometry) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -15,11 +15,11 @@ from yumi_pin.arms import Arm, resolve
 from yumi_pin.errors import InputError
 from yumi_pin.geometry import cross3
 from yumi_pin.kinematics.stacked import stacked_frames
-from yumi_pin.redundancy.arm_angles import convention_of, reference_direction
+from yumi_pin.redundancy.conventions import convention_of, is_axis1, reference_direction
 from yumi_pin.tolerances import REPRESENTATION_TOL
-from yumi_pin.vocabulary import Convention, Reference
+from yumi_pin.vocabulary import Convention
 
-__all__ = ["stacked_arm_angle", "stacked_representation_measure"]
+__all__ = ["angle_formula", "stacked_arm_angle", "stacked_representation_measure"]
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -43,15 +43,11 @@ def _geometry(q: ArrayLike, arm: Arm) -> tuple[np.ndarray, np.ndarray, np.ndarra
     return s, f[:, arm.wcp, :3, 3], f[:, spec.elbow_axis - 1, :3, 2]
 
 
-def _is_axis1(reference: str | ArrayLike) -> bool:
-    return isinstance(reference, str) and reference == Reference.AXIS1
-
-
 def _measure(s, w, h4, e_r, convention: Convention, reference) -> np.ndarray:
     e = _unit(w - s)
     plane = np.linalg.norm(cross3(e, e_r), axis=-1)
     if convention == Convention.SEED:
-        if _is_axis1(reference):
+        if is_axis1(reference):
             off = np.linalg.norm(cross3(e_r, s), axis=-1) > 1e-12 * np.maximum(
                 1.0, np.linalg.norm(s, axis=-1)
             )
@@ -80,14 +76,22 @@ def stacked_arm_angle(
     s, w, h4 = _geometry(q, arm)
     undefined = _measure(s, w, h4, e_r, conv, reference) < REPRESENTATION_TOL
     with np.errstate(invalid="ignore", divide="ignore"):
-        if conv == Convention.ABB:
-            e = _unit(w - s)
-            c = cross3(e, e_r)
-            psi = np.arctan2(-_dot(cross3(e, c), h4), -_dot(c, h4))
-        else:
-            axis1 = _is_axis1(reference)
-            base = w if axis1 else w - s
-            n = _unit(cross3(e_r, base))
-            sign = np.sign(_dot(h4, e_r))
-            psi = np.arctan2(sign * np.linalg.norm(cross3(n, h4), axis=-1), _dot(n, h4))
+        psi = angle_formula(s, w, h4, e_r, conv, is_axis1(reference))
     return np.where(undefined, np.nan, psi)
+
+
+def angle_formula(
+    s: np.ndarray, w: np.ndarray, h4: np.ndarray, e_r: np.ndarray, convention: Convention, axis1: bool
+) -> np.ndarray:
+    """The arm angle (rad) from S, W, h4 and e_r ((..., 3) each, base frame): ABB's
+    ``atan2(-(e x c) . h4, -c . h4)`` with ``e = (W - S)/|W - S|``, ``c = e x e_r``, or the seed's
+    Eq. (15) ``atan2(sign(h4 . e_r) |n x h4|, n . h4)`` with ``n`` the unit ``e_r x (W - S)`` (``e_r x W``
+    for the reference ``axis1``). The one formula, for one pose or a stack."""
+    if convention == Convention.ABB:
+        e = _unit(w - s)
+        c = cross3(e, e_r)
+        return np.arctan2(-_dot(cross3(e, c), h4), -_dot(c, h4))
+    base = w if axis1 else w - s
+    n = _unit(cross3(e_r, base))
+    sign = np.sign(_dot(h4, e_r))
+    return np.arctan2(sign * np.linalg.norm(cross3(n, h4), axis=-1), _dot(n, h4))
