@@ -3,8 +3,9 @@
 Run: ``.venv/bin/python benchmarks/bench_batch.py`` (writes ``benchmarks/results/batch.json``;
 ``--quick`` for a smaller run). The issue's targets, each checked in the results file:
 
-- ``screen``: at least 3 M poses/s, and at least 50 times the bare per-pose loop (Pinocchio
-  ``computeFrameJacobian`` + ``numpy.linalg.svd``), both measured here on the same poses;
+- ``screen``: at least 10 M poses/s on two cores (issue 24; it was 3 M), reported beside the bare
+  per-pose loop (Pinocchio ``computeFrameJacobian`` + ``numpy.linalg.svd``) on the same poses;
+  at most 1% false positives at the default tolerance;
 - ``classify_batch``: at least 2,000 poses/s on poses screening flags (the seed's examples, random
   variants of them, unlisted singular poses);
 - 10 M poses screened in chunks of 250,000 with peak memory under 500 MB (a fresh process; its peak
@@ -123,11 +124,8 @@ def main() -> None:
         "ratio_to_bare_loop": fast / bare,
         "numpy_ratio_to_bare_loop": slow / bare,
         "numba_and_numpy_decide_alike": same,
-        "target_poses_per_s": 3e6,
-        "target_ratio": 50,
-        "met": fast >= 3e6 and fast / bare >= 50,
-        "met_rate": fast >= 3e6,
-        "met_ratio": fast / bare >= 50,
+        "target_poses_per_s": 10e6,
+        "met": fast >= 10e6,
     }
     print(json.dumps(out["screen"], indent=1), flush=True)
 
@@ -139,6 +137,8 @@ def main() -> None:
         "flagged": int(flags.sum()),
         "singular_by_classify": int(result.singular.sum()),
         "false_positive_rate": float((flags.sum() - result.singular.sum()) / N_FP),
+        "target_false_positive_rate": 0.01,
+        "met": float((flags.sum() - result.singular.sum()) / N_FP) <= 0.01,
         "tol_deg": 0.3,
         "by_tolerance": {},
     }

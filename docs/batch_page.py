@@ -29,6 +29,7 @@ HERE = Path(__file__).resolve().parent
 PAGE = HERE / "batch.md"
 README = HERE.parent / "README.md"
 RESULTS = HERE.parent / "benchmarks" / "results" / "batch.json"
+COMMANDS = HERE.parent / "benchmarks" / "results" / "commands.json"
 PATH_FILE = HERE / "data" / "path-a2b.csv"
 FIGURE = HERE / "images" / "check-path.png"
 
@@ -57,10 +58,11 @@ def false_positives() -> str:
     by = fp["by_tolerance"]
     return (
         f"On {fp['poses']:,} poses drawn uniformly within the joint limits, screening at 0.3 deg flags "
-        f"{fp['flagged']:,} ({100 * fp['flagged'] / fp['poses']:.1f}%); `classify` calls "
+        f"{fp['flagged']:,} ({100 * fp['flagged'] / fp['poses']:.2f}%); `classify` calls "
         f"{fp['singular_by_classify']} of them singular, so the false-positive rate is "
-        f"{100 * fp['false_positive_rate']:.1f}% of all poses. The flagged share at other tolerances: "
-        + ", ".join(f"{100 * v:.1f}% at {k} deg" for k, v in by.items())
+        f"{100 * fp['false_positive_rate']:.2f}% of all poses (the target: at most "
+        f"{100 * fp['target_false_positive_rate']:.0f}%). The flagged share at other tolerances: "
+        + ", ".join(f"{100 * v:.2f}% at {k} deg" for k, v in by.items())
         + ". `classify_batch` runs the full analysis on every flagged pose, so false positives cost "
         "time, never a wrong answer."
     )
@@ -78,10 +80,9 @@ def speed() -> str:
         "|---|---|---|---|",
         f"| bare loop: Pinocchio Jacobian + SVD per pose | {s['bare_loop_poses_per_s'] / 1e3:.0f} k poses/s "
         "| | |",
-        f"| `screen`, numba (2 threads) | {_m(s['poses_per_s_numba'])} poses/s | 3 M poses/s "
+        f"| `screen`, numba (2 threads) | {_m(s['poses_per_s_numba'])} poses/s "
+        f"({s['ratio_to_bare_loop']:.0f} x the bare loop) | {_m(s['target_poses_per_s'])} poses/s "
         f"| {met(s['poses_per_s_numba'] >= s['target_poses_per_s'])} |",
-        f"| `screen` against the bare loop | {s['ratio_to_bare_loop']:.0f} x | 50 x "
-        f"| {met(s['ratio_to_bare_loop'] >= s['target_ratio'])} |",
         f"| `screen`, numpy | {_m(s['poses_per_s_numpy'])} poses/s, {s['numpy_ratio_to_bare_loop']:.1f} x "
         f"(the same decisions: {'yes' if s['numba_and_numpy_decide_alike'] else 'NO'}) | | |",
         f"| `classify_batch` on flagged poses ({c['poses']}: the seed's examples, variants, unlisted) | "
@@ -94,6 +95,40 @@ def speed() -> str:
     ]
     return (
         "\n".join(rows) + f"\n\n(`benchmarks/bench_batch.py`, one run on {r['machine'].split('-with')[0]}.)"
+    )
+
+
+def commands() -> str:
+    """The commands as users run them, in a fresh process, cold and warm (``bench_commands.py``)."""
+    r = json.loads(COMMANDS.read_text(encoding="utf-8"))
+    f, p = r["classify_file"], r["check_path_200_s"]
+
+    def met(ok: bool) -> str:
+        return "met" if ok else "**missed**"
+
+    rows = [
+        "| command (a fresh process) | cold: numba compiles | warm: the disk cache | target | |",
+        "|---|---|---|---|---|",
+        f"| `yumi-pin classify --file` of {f['poses']:,} uniform poses, CSV out | {f['cold_s']:.1f} s "
+        f"({f['cold_poses_per_s'] / 1e3:.0f} k poses/s) | {f['warm_s']:.1f} s "
+        f"({f['warm_poses_per_s'] / 1e3:.0f} k poses/s, {f['warm_ratio_to_bare_loop']:.2f} x the bare "
+        f"loop) | {f['target_ratio']} x | "
+        f"{met(f['met'])} |",
+        f"| `yumi-pin classify` of one pose | | {r['classify_one_pose_s']['warm']:.2f} s | | |",
+        f"| `yumi-pin check-path` of 200 samples | | {p['auto']:.2f} s "
+        f"(`--engine numpy`: {p['numpy']:.2f} s) | | |",
+    ]
+    s, g = r["screen"], r["flagged"]
+    return (
+        "\n".join(rows) + f"\n\nThe bare loop (Pinocchio Jacobian + SVD per pose, in-process) ran "
+        f"{r['bare_loop_poses_per_s'] / 1e3:.0f} k poses/s in the same run. A second process loaded the "
+        f"compiled kernel from numba's disk cache: {'yes' if f['second_process_loads_the_cache'] else 'NO'}. "
+        f"In-process, warm: `screen` {_m(s['poses_per_s'])} poses/s on {s['poses'] / 1e6:.0f} M poses "
+        f"(target {_m(s['target_poses_per_s'])}: {met(s['met_rate'])}), "
+        f"{100 * s['false_positive_rate']:.2f}% false positives (target at most 1%: "
+        f"{met(s['met_false_positives'])}); `classify_batch` on {g['poses']} flagged poses "
+        f"{g['poses_per_s']:,.0f} poses/s (target 2,000: {met(g['met'])}). "
+        f"(`benchmarks/bench_commands.py`, one run on {r['machine'].split('-with')[0]}, {r['cores']} cores.)"
     )
 
 
@@ -111,7 +146,12 @@ def check_path_example() -> str:
     return f"```text\n$ yumi-pin check-path {rel}\n{text}\n$ echo $?\n{code}\n```"
 
 
-BLOCKS = {"batch-false-positives": false_positives, "batch-speed": speed, "check-path": check_path_example}
+BLOCKS = {
+    "batch-false-positives": false_positives,
+    "batch-speed": speed,
+    "batch-commands": commands,
+    "check-path": check_path_example,
+}
 
 
 def outputs() -> dict[Path, str]:

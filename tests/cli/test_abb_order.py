@@ -164,8 +164,9 @@ def test_ik_prints_solutions_in_abb_order(capsys):
     q = parse_jointtarget(a["jointtarget"]).q
     np.testing.assert_allclose(np.degrees(q), s["q_deg"], atol=1e-5)
     code, text, _ = run(capsys, *argv, "--abb")
-    head, row = text.splitlines()[1:3]
+    head, legend, row = text.splitlines()[1:4]
     assert "ABB rax_1..rax_6, eax_a (deg)" in head and "margin  to singular (deg)" in head
+    assert "in brackets the certified bound" in legend
     values = [float(v) for v in row.split()[3:10]]
     assert values == pytest.approx(
         [*to_abb(np.array(s["q_deg"]))[0], to_abb(np.array(s["q_deg"]))[1]], abs=1e-4

@@ -160,3 +160,21 @@ def test_the_self_motion_needs_seven_joints():
         move_arm_angle(np.radians([20.0] * 7), 0.1, tol=0)
     with pytest.raises(ValueError, match="arm-angle change must be a finite number"):
         move_arm_angle(np.radians([20.0] * 7), "0.1")
+
+
+@pytest.mark.parametrize("q2", [0.0, 1e-12, 1e-9, 1e-6, 5e-4])
+def test_near_an_algorithmic_singularity_the_self_motion_is_refused(q2):
+    # within ALGORITHMIC_TOL of the shoulder singularity the rates would be huge (1e-9: 4e8 rad/s)
+    q = np.radians([30, 0, 30, -30, 30, 30, 30])
+    q[1] = q2
+    with pytest.raises(AlgorithmicSingularityError, match="does not change the arm angle"):
+        self_motion(q)
+
+
+def test_beyond_the_tolerance_the_self_motion_is_given():
+    q = np.radians([30, 0, 30, -30, 30, 30, 30])
+    q[1] = 1e-2
+    v = self_motion(q)
+    assert np.allclose(jacobian(q) @ v, 0, atol=1e-9)
+    with pytest.raises(ValueError, match="tol must be a non-negative number"):
+        self_motion(q, tol=-1.0)

@@ -112,3 +112,17 @@ def test_inputs():
     with pytest.raises(ValueError, match="six joints or more"):
         h = math.pi / 2
         verdicts(np.zeros((1, 5)), TOL, arm=Arm.from_dh("five", [(0, 0.1, 0.1, h)] * 5, -3, 3))
+
+
+def test_q1_and_q7_do_not_change_the_answer_to_the_last_bit(mix):
+    # the engine solves from q1 = q7 = 0 and adds them back: whole turns (or any values) of the two
+    # joints that do not move the axes' relative geometry give the same verdict, digit for digit
+    turned = mix.copy()
+    turned[:, 0] += 2 * math.pi
+    turned[:, -1] -= 4 * math.pi
+    for a, b, q in zip(verdicts(mix, TOL), verdicts(turned, TOL), mix, strict=True):
+        assert [getattr(a, f) for f in EXACT] == [getattr(b, f) for f in EXACT]
+        assert a.distance == b.distance or (math.isnan(a.distance) and math.isnan(b.distance)), q
+        assert a.singular_distance == b.singular_distance or math.isnan(a.singular_distance)
+        if a.nearest is not None:
+            np.testing.assert_array_equal(a.nearest[1:-1], b.nearest[1:-1])

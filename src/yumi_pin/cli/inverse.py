@@ -35,7 +35,7 @@ from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.cli.limits import check_limits
 from yumi_pin.cli.pose_args import add_joint_values, parse_pose
 from yumi_pin.errors import RepresentationSingularityError
-from yumi_pin.inverse import arm_angle_map, best_arm_angle, escape, ik
+from yumi_pin.inverse import IKSolution, arm_angle_map, best_arm_angle, escape, ik
 from yumi_pin.inverse.rapid import RapidError, parse_jointtarget, parse_robtarget
 from yumi_pin.redundancy import CONVENTIONS
 
@@ -152,6 +152,7 @@ def _cmd_ik(args: argparse.Namespace) -> int:
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     conf = parse_robtarget(args.robtarget).conf if args.robtarget is not None else None
+    IKSolution.find_singular_distances(result.solutions)  # all at once: one stack of solves
     if args.json:
         report = {
             "arm_angle_deg": math.degrees(psi),

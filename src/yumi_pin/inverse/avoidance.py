@@ -91,11 +91,12 @@ class Escape:
         object.__setattr__(self, "attempts", ReadOnlyMapping(dict(self.attempts)))
 
 
-def _distance(q: np.ndarray, arm: Arm) -> float:
+def _distance(q: np.ndarray, arm: Arm, below: float = 0.0) -> float:
     """The distance (rad) to the nearest singular pose found from q (the multi-start of
     :mod:`yumi_pin.singularities.distance`); NaN (never "clear") when it finds none: a clearance is
-    claimed only on evidence."""
-    _, found, d = nearest_found(np.asarray(q, dtype=float)[None], arm)
+    claimed only on evidence. Where q's own solve lands nearer than ``below``, that landing is the
+    answer (the other starts could only find a nearer one: q is not clear either way)."""
+    _, found, d = nearest_found(np.asarray(q, dtype=float)[None], arm, enough=below)
     return float(d[0]) if found[0] else math.nan
 
 
@@ -114,12 +115,12 @@ def _walk(path, start: np.ndarray, clearance: float, arm: Arm):
             q = path(sign * t)
             if q is None:
                 break
-            if _distance(q, arm) >= clearance:
+            if _distance(q, arm, clearance) >= clearance:
                 lo, hi, q_hi = prev_t, t, q
                 for _ in range(10):
                     mid = 0.5 * (lo + hi)
                     qm = path(sign * mid)
-                    if qm is not None and _distance(qm, arm) >= clearance:
+                    if qm is not None and _distance(qm, arm, clearance) >= clearance:
                         hi, q_hi = mid, qm
                     else:
                         lo = mid
@@ -257,6 +258,6 @@ def _other_solution(start, pose, clearance, convention, reference, arm):
             motion = float(np.linalg.norm(wrap(s.q - start)))
             if best is not None and motion >= best[0]:
                 continue
-            if _pose_error(s.q, pose, arm) <= IK_EXACT_TOL and _distance(s.q, arm) >= clearance:
+            if _pose_error(s.q, pose, arm) <= IK_EXACT_TOL and _distance(s.q, arm, clearance) >= clearance:
                 best = (motion, s.q)
     return None if best is None else best[1]

@@ -131,6 +131,8 @@ class ArmAngleMap:
 
 def _best(sols: list[IKSolution], with_distance: bool) -> dict[ConfigLabel, IKSolution]:
     out: dict[ConfigLabel, IKSolution] = {}
+    if with_distance:
+        IKSolution.find_singular_distances(sols)
     for s in sols:
         key = ConfigLabel(*s.config)
         score = criterion(s) if with_distance else s.margin

@@ -80,6 +80,17 @@ class IKSolution:
         _, found, d = nearest_found(self.q[None], self.arm)
         return float(d[0]) if found[0] else math.nan
 
+    @staticmethod
+    def find_singular_distances(solutions: Sequence[IKSolution]) -> None:
+        """Compute :attr:`singular_distance` of many solutions at once (one stack of solves, the
+        same answers as one at a time), for those that have not computed it yet."""
+        todo = [s for s in solutions if "singular_distance" not in s.__dict__]
+        for arm in {id(s.arm): s.arm for s in todo}.values():
+            mine = [s for s in todo if s.arm is arm]
+            _, found, d = nearest_found(np.array([s.q for s in mine]), arm)
+            for s, ok, di in zip(mine, found, d, strict=True):
+                s.__dict__["singular_distance"] = float(di) if ok else math.nan  # the cached_property's cache
+
     @cached_property
     def clearance(self) -> float:
         """The certified lower bound (rad) of the distance to any singular pose."""

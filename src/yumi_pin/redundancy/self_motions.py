@@ -26,6 +26,7 @@ from yumi_pin.redundancy.arm_angles import (
     convention_of,
 )
 from yumi_pin.tolerances import (
+    ALGORITHMIC_TOL,
     LOCKED_RATE,
     MOVE_MAX_STEP_FLOOR,
     MOVE_MAX_STEPS,
@@ -34,7 +35,7 @@ from yumi_pin.tolerances import (
     MOVE_TOL_FLOOR,
     STUCK_REASON_TOL,
 )
-from yumi_pin.validation import at_least, finite
+from yumi_pin.validation import at_least, finite, non_negative
 
 __all__ = ["arm_angle_rate", "move_arm_angle", "self_motion"]
 
@@ -64,13 +65,21 @@ def arm_angle_rate(
 
 
 def self_motion(
-    q: ArrayLike | State, convention: str = "abb", reference: str | ArrayLike = "z", *, arm: Arm | None = None
+    q: ArrayLike | State,
+    convention: str = "abb",
+    reference: str | ArrayLike = "z",
+    *,
+    tol: float = ALGORITHMIC_TOL,
+    arm: Arm | None = None,
 ) -> np.ndarray:
     """The joint rates (n,) that change the arm angle at 1 rad/s while tool0 stays still.
 
     ``J v = 0`` and ``d psi/dq . v = 1``. Raises :class:`ArmAngleError` at a kinematic singularity
-    (the self-motion is not unique) and :class:`AlgorithmicSingularityError` where no self-motion
-    changes the arm angle (e.g. q2 = 0: the only self-motion is the 1-3 counter-rotation).
+    (the self-motion is not unique) and :class:`AlgorithmicSingularityError` within ``tol`` of an
+    algorithmic one: where the unit self-motion changes the arm angle by less than ``tol`` rad per
+    rad (default :data:`yumi_pin.tolerances.ALGORITHMIC_TOL`, 1e-3; the augmentation measure of
+    :func:`yumi_pin.algorithmic_singularities`), as at q2 = 0, where the only self-motion is the 1-3
+    counter-rotation, and next to it (at q2 = 1e-9 the rates would be 4e8 rad/s: noise).
     """
     state = _one_redundant(as_state(q, arm))
     n = null_space(state)
@@ -80,11 +89,13 @@ def self_motion(
         )
     n = n[:, 0]
     convention = convention_of(convention)
+    tol = max(non_negative(tol, "tol", "rad per rad"), LOCKED_RATE)
     rate = float(arm_angle_jacobian(state, convention, reference)[0] @ n)
-    if not abs(rate) >= LOCKED_RATE:
+    if not abs(rate) >= tol:
+        by = f"only {abs(rate):.1e}" if abs(rate) >= LOCKED_RATE else "0 to rounding"
         raise AlgorithmicSingularityError(
-            f"algorithmic singularity: the self-motion does not change the arm angle ({convention} "
-            f"convention; d psi/dq . n = {rate:.1e})"
+            f"algorithmic singularity: the self-motion does not change the arm angle ({by} rad per rad "
+            f"of unit self-motion, below {tol:g}; {convention} convention)"
         )
     return n / rate
 
@@ -170,7 +181,8 @@ def move_arm_angle(
         h = math.copysign(min(step, abs(delta - done)), delta)
         goal = start + done + h
         try:
-            predicted = state.q + self_motion(state, convention, reference) * _wrap(
+            # the predictor: any rate the arithmetic resolves (the corrector decides what works)
+            predicted = state.q + self_motion(state, convention, reference, tol=LOCKED_RATE) * _wrap(
                 goal - arm_angle(state, convention, reference)
             )
             corrected = _correct(

@@ -166,6 +166,17 @@ def sets_reach(s: np.ndarray, sets: Sets, tol: float | np.ndarray, cache: dict |
     return best
 
 
+def canonical(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``q`` (B, n) with its first and last joints at 0, and what was taken off (B, n; zero but in
+    those two columns). Neither joint changes the axes' relative geometry (the first turns every
+    axis about axis 1, the last moves none), so the singular set is a product with them and a
+    nearest singular pose keeps them: solving from the canonical pose and adding them back makes the
+    answer exactly the same for q1 + 2 pi, or any q1."""
+    turned = np.zeros_like(q)
+    turned[:, [0, -1]] = q[:, [0, -1]]
+    return q - turned, turned
+
+
 def _keep_nearest(q, rows, x, ok, best_x, best_d) -> None:
     """Where the landings x (K, n) of the solves ``rows`` (K,) converged nearer to q than the best so
     far, make them the best (in place)."""
@@ -193,7 +204,7 @@ def nearest_found(
     stops there: the classification passes its tolerance, within which any nearer landing would be
     too. Each row's answer is that pose's alone."""
     arm = resolve(arm)
-    q = joint_stack(q, arm)
+    q, turned = canonical(joint_stack(q, arm))
     b = len(q)
     best_x, best_d = np.full(q.shape, np.nan), np.full(b, math.inf)
     if not b:
@@ -216,7 +227,7 @@ def nearest_found(
         sub_x, sub_d = best_x[more], best_d[more]
         _from_cases(arm, q[more], sub_x, sub_d)
         best_x[more], best_d[more] = sub_x, sub_d
-    return best_x, np.isfinite(best_d), best_d
+    return best_x + turned, np.isfinite(best_d), best_d
 
 
 def _from_cases(arm: Arm, q: np.ndarray, best_x: np.ndarray, best_d: np.ndarray) -> None:

@@ -20,7 +20,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -30,7 +30,7 @@ from yumi_pin.errors import InputError
 from yumi_pin.immutable import ReadOnlyMapping, read_only
 from yumi_pin.kinematics.stacked import joint_stack, stacked_screws
 from yumi_pin.singularities.dependencies import stacked_balanced, stacked_circuits, stacked_rank
-from yumi_pin.singularities.distance import REACH_MARGIN, nearest_found, reach, sets_reach
+from yumi_pin.singularities.distance import REACH_MARGIN, canonical, nearest_found, reach, sets_reach
 from yumi_pin.singularities.nearest import nearest_singular_rows, nearest_with_circuits_rows
 from yumi_pin.singularities.projection import joint_distance, landing
 from yumi_pin.validation import non_negative
@@ -90,6 +90,7 @@ def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None, *, thorough: boo
     q, tol = joint_stack(q, arm), non_negative(tol, "tol", "radians")
     if len(q) == 0:
         return []
+    q, turned = canonical(q)  # q1 = qn = 0: the answer cannot depend on them, to the last bit
     cat, within = arm.cases, tol + tl.DISTANCE_FLOOR
     beyond = within + REACH_MARGIN
     s0 = stacked_screws(q, arm=arm)
@@ -142,9 +143,8 @@ def verdicts(q: np.ndarray, tol: float, arm: Arm | None = None, *, thorough: boo
     if pose4.size:
         sol4 = nearest_singular_rows(q[pose4], 2, arm=arm)
         consider(pose4, sol4.q, sol4.converged, [None] * pose4.size)
-    return [
-        _verdict(cat, found[p], cases[p], dg[p], xg[p], bool(cg[p]), bool(live[p])) for p in range(len(q))
-    ]
+    out = [_verdict(cat, found[p], cases[p], dg[p], xg[p], bool(cg[p]), bool(live[p])) for p in range(len(q))]
+    return [v if v.nearest is None else replace(v, nearest=v.nearest + turned[p]) for p, v in enumerate(out)]
 
 
 def _near_cases(cat, s: np.ndarray, every: np.ndarray, tol: float) -> list[tuple[int, Sets]]:
