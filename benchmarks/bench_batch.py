@@ -113,12 +113,14 @@ def main() -> None:
     screen(q[:10])  # compile
     bare = bare_loop(q[:N_BARE])
     fast = rate(lambda: screen(q), N_SCREEN)
+    first_only = rate(lambda: screen(q, refine=False), N_SCREEN)
     slow = rate(
         lambda: [screen(q[i : i + 10_000], engine="numpy") for i in range(0, N_NUMPY, 10_000)], N_NUMPY, 2
     )
     same = bool(np.array_equal(screen(q[:N_NUMPY]), screen(q[:N_NUMPY], engine="numpy")))
     out["screen"] = {
         "poses_per_s_numba": fast,
+        "poses_per_s_numba_first_test_only": first_only,
         "poses_per_s_numpy": slow,
         "bare_loop_poses_per_s": bare,
         "ratio_to_bare_loop": fast / bare,

@@ -124,11 +124,15 @@ def main() -> None:
     start = time.perf_counter()
     flags = screen(big)
     rate = N_SCREEN / (time.perf_counter() - start)
+    start = time.perf_counter()
+    screen(big, refine=False)
+    first_only = N_SCREEN / (time.perf_counter() - start)
     flagged = classify_batch(big[:100_000][flags[:100_000]])
     fp = float((flags[:100_000].sum() - flagged.singular.sum()) / 100_000)
     out["screen"] = {
         "poses": N_SCREEN,
         "poses_per_s": rate,
+        "poses_per_s_first_test_only": first_only,
         "target_poses_per_s": 10e6,
         "met_rate": rate >= 10e6,
         "flagged_fraction": float(flags.mean()),

@@ -80,9 +80,11 @@ def speed() -> str:
         "|---|---|---|---|",
         f"| bare loop: Pinocchio Jacobian + SVD per pose | {s['bare_loop_poses_per_s'] / 1e3:.0f} k poses/s "
         "| | |",
-        f"| `screen`, numba (2 threads) | {_m(s['poses_per_s_numba'])} poses/s "
+        f"| `screen`, numba (2 threads; the second test in numpy) | {_m(s['poses_per_s_numba'])} poses/s "
         f"({s['ratio_to_bare_loop']:.0f} x the bare loop) | {_m(s['target_poses_per_s'])} poses/s "
         f"| {met(s['poses_per_s_numba'] >= s['target_poses_per_s'])} |",
+        f"| `screen(..., refine=False)`, the first test alone | "
+        f"{_m(s['poses_per_s_numba_first_test_only'])} poses/s (about 5% flagged) | | |",
         f"| `screen`, numpy | {_m(s['poses_per_s_numpy'])} poses/s, {s['numpy_ratio_to_bare_loop']:.1f} x "
         f"(the same decisions: {'yes' if s['numba_and_numpy_decide_alike'] else 'NO'}) | | |",
         f"| `classify_batch` on flagged poses ({c['poses']}: the seed's examples, variants, unlisted) | "
@@ -124,7 +126,8 @@ def commands() -> str:
         f"{r['bare_loop_poses_per_s'] / 1e3:.0f} k poses/s in the same run. A second process loaded the "
         f"compiled kernel from numba's disk cache: {'yes' if f['second_process_loads_the_cache'] else 'NO'}. "
         f"In-process, warm: `screen` {_m(s['poses_per_s'])} poses/s on {s['poses'] / 1e6:.0f} M poses "
-        f"(target {_m(s['target_poses_per_s'])}: {met(s['met_rate'])}), "
+        f"({_m(s['poses_per_s_first_test_only'])} with `refine=False`; target "
+        f"{_m(s['target_poses_per_s'])}: {met(s['met_rate'])}), "
         f"{100 * s['false_positive_rate']:.2f}% false positives (target at most 1%: "
         f"{met(s['met_false_positives'])}); `classify_batch` on {g['poses']} flagged poses "
         f"{g['poses_per_s']:,.0f} poses/s (target 2,000: {met(g['met'])}). "

@@ -483,6 +483,7 @@ PARAMS: dict[str, st.SearchStrategy] = {
     "max_step": numbers(1e-6, 1e-200),
     "clearance": numbers(),
     "refine_below": numbers(),
+    "refine": flags,
     "thorough": st.one_of(st.just(False), flags),
     "other_solutions": st.one_of(st.just(False), flags),
     "within_limits": flags,

@@ -28,6 +28,7 @@ import math
 
 import numpy as np
 
+from yumi_pin.geometry import cross3
 from yumi_pin.singularities.bounds import ScreenBound
 from yumi_pin.tolerances import DISTANCE_FLOOR, ROUNDING_ALLOWANCE, SVD_ALLOWANCE
 
@@ -62,7 +63,7 @@ def _screws(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, np.ndarray]:
         jp = o + d * rz
         w[:, i] = rz
         r = (jp - b.point) / b.length
-        v[:, i] = np.cross(r, rz)
+        v[:, i] = cross3(r, rz)
         o = jp + a * x
         rx, ry, rz = x, y * ca + rz * sa, rz * ca - y * sa
     return w, v
@@ -95,8 +96,8 @@ def _brackets(w: np.ndarray, v: np.ndarray) -> np.ndarray:
     for k in range(1, n - 1):
         wk, vk = w[:, k : k + 1], v[:, k : k + 1]
         wi, vi = w[:, k + 1 :], v[:, k + 1 :]
-        out[:, k - 1, k + 1 :, :3] = np.cross(wk, wi)
-        out[:, k - 1, k + 1 :, 3:] = np.cross(wk, vi) + np.cross(vk, wi)
+        out[:, k - 1, k + 1 :, :3] = cross3(wk, wi)
+        out[:, k - 1, k + 1 :, 3:] = cross3(wk, vi) + cross3(vk, wi)
     return out
 
 
@@ -138,7 +139,7 @@ def numpy_measures(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, np.ndarra
 def _bracket(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The Lie bracket of twists a, b (..., 6) ``[angular; linear]``."""
     wa, va, wb, vb = a[..., :3], a[..., 3:], b[..., :3], b[..., 3:]
-    return np.concatenate([np.cross(wa, wb), np.cross(wa, vb) + np.cross(va, wb)], axis=-1)
+    return np.concatenate([cross3(wa, wb), cross3(wa, vb) + cross3(va, wb)], axis=-1)
 
 
 def _refine_parts(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, ...]:
@@ -154,7 +155,8 @@ def _refine_parts(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, ...]:
     c2 = c @ c
     c4 = c2 @ c2
     lip = np.sum(c4 * c4, axis=(1, 2)) ** (1.0 / 16.0)  # L_ub
-    pb = np.einsum("nip,nkia,na->npk", u[:, :, 5:], br, vt[:, 5])  # P B, (K, n - 5, m)
+    bv = np.einsum("nkia,na->nik", br, vt[:, 5])  # B = [dS~/dq_k v_6]_k, (K, n, m)
+    pb = np.einsum("nip,nik->npk", u[:, :, 5:], bv)  # P B, (K, n - 5, m)
     rate = np.sqrt(np.sum(pb * pb, axis=(1, 2)))  # |P B|_F >= |P B|_2
     second = np.zeros(len(q))  # M_q^2: the nested brackets, each ordered pair (a, b) of moving joints
     for a in range(1, n - 1):
@@ -204,8 +206,9 @@ def numpy_refined_clearance(q: np.ndarray, b: ScreenBound) -> np.ndarray:
     return lo
 
 
-def numpy_flags(q: np.ndarray, b: ScreenBound, tol: float) -> np.ndarray:
-    """The screening decision of every pose of ``q`` ((N, n), rad) at ``tol`` (rad): (N,) bool."""
+def numpy_flags(q: np.ndarray, b: ScreenBound, tol: float, refine: bool = True) -> np.ndarray:
+    """The screening decision of every pose of ``q`` ((N, n), rad) at ``tol`` (rad): (N,) bool; with
+    ``refine``, the second test on what the first flags."""
     inv, ok, c, trace = _parts(q, b)
     slack = ROUNDING_ALLOWANCE * trace
     with np.errstate(divide="ignore"):
@@ -216,8 +219,9 @@ def numpy_flags(q: np.ndarray, b: ScreenBound, tol: float) -> np.ndarray:
     if idx.size:
         sigma, lip = _exact(inv[idx], ok[idx], c[idx])
         flags[idx] = _flagged(sigma, lip, slack[idx], b, tol)
-    idx = np.flatnonzero(flags)
-    flags[idx] = numpy_refine(q[idx], b, tol)
+    if refine:
+        idx = np.flatnonzero(flags)
+        flags[idx] = numpy_refine(q[idx], b, tol)
     return flags
 
 
@@ -237,14 +241,16 @@ def _compiled_run():
     return compiled.run
 
 
-def numba_flags(q: np.ndarray, b: ScreenBound, tol: float) -> np.ndarray:
-    """:func:`numpy_flags`, compiled with numba (a thread per core); ImportError without numba."""
+def numba_flags(q: np.ndarray, b: ScreenBound, tol: float, refine: bool = True) -> np.ndarray:
+    """:func:`numpy_flags`, compiled with numba (a thread per core; the second test in numpy);
+    ImportError without numba."""
     q = np.ascontiguousarray(q, dtype=float)
     t = tol + DISTANCE_FLOOR
     run = _compiled_run()
     flags = run(q, b.dh, b.point, b.length, b.eps, b.m2, b.lip_global, t, ROUNDING_ALLOWANCE, False)[0]
-    idx = np.flatnonzero(flags)
-    flags[idx] = numpy_refine(q[idx], b, tol)
+    if refine:
+        idx = np.flatnonzero(flags)
+        flags[idx] = numpy_refine(q[idx], b, tol)
     return flags
 
 

@@ -86,6 +86,7 @@ def screen(
     arm: Arm | None = None,
     chunk: int | None = None,
     engine: str = "auto",
+    refine: bool = True,
 ) -> np.ndarray:
     """Which poses could be singular within ``tol``: True for every pose :func:`yumi_pin.classify`
     calls singular at that tolerance (and for a few more), False only where no rank-deficient pose
@@ -99,6 +100,10 @@ def screen(
         chunk: poses per kernel call (default: 1e4 for numpy, 1e6 for numba); results do not
             depend on it.
         engine: ``"auto"``, ``"numba"`` or ``"numpy"`` (the same decisions; numba is faster).
+        refine: the second test (:mod:`yumi_pin.singularities.bounds`, item 5) on the poses the
+            first flags: about 20 times fewer false positives (0.2% of uniform poses at 0.3 deg,
+            not 5%), at about 25 us for each pose the first test flags (numpy); False screens
+            several times faster where a false positive costs little.
 
     Returns:
         An (N,) bool array, or a bool for one pose.
@@ -107,6 +112,9 @@ def screen(
     if arm.nq < 6:
         raise InputError(f"screening needs six joints or more; the arm {arm.name!r} has {arm.nq}")
     t = tolerance(tol, tol_deg)
+    if not isinstance(refine, bool | np.bool_):
+        raise InputError(f"refine must be True or False, got {refine!r}")
+    refine = bool(refine)
     engine_of(engine, 0)  # an unknown name is refused before the poses are read
     stack, single = pose_stack(q, arm)
     which = engine_of(engine, len(stack))
@@ -115,7 +123,7 @@ def screen(
     kernel = kernels.numba_flags if which == "numba" else kernels.numpy_flags
     out = np.empty(len(stack), dtype=bool)
     for start in range(0, len(stack), size):
-        out[start : start + size] = kernel(stack[start : start + size], bound, t)
+        out[start : start + size] = kernel(stack[start : start + size], bound, t, refine)
     return bool(out[0]) if single else out
 
 
