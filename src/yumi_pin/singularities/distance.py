@@ -9,9 +9,9 @@ several poses and keeps the nearest landing:
 1. from q itself;
 2. from q with one or more of the arm's *sheet joints* moved to their sheet values: a middle joint
    k whose value alone makes the axes k-1 and k+1 coincide (:func:`sheets`; YuMi q2 = 0, q4 = -90
-   deg, q6 = 0; iiwa q2, q4, q6 = 0 or 180 deg). Two coincident pairs make a singular pose, so
-   these starts are themselves candidates: every pose of such an arm has a nearest singular pose
-   found;
+   deg, q6 = 0; iiwa q2, q4, q6 = 0 or 180 deg), those starts no farther from q than the nearest
+   singular pose found so far. Two coincident pairs make a singular pose, so these starts are
+   themselves candidates: every pose of such an arm has a nearest singular pose found;
 3. with ``thorough``: from :data:`THOROUGH_STARTS` further starts, q moved along fixed
    pseudo-random directions (seed 0; the middle joints only, 0.8 rad in size), and from q
    projected onto the conditions of each of the arm's catalogued cases
@@ -217,6 +217,9 @@ def nearest_found(
     if rows.size:  # a start with two coincident pairs is itself singular
         singular = stacked_rank(stacked_balanced(stacked_screws(starts, arm=arm))) < 6
         _keep_nearest(q, rows, starts, singular, best_x, best_d)
+        # a start farther from q than the nearest singular pose found is left out
+        near = joint_distance(starts, q[rows]) <= best_d[rows] + REACH_MARGIN
+        rows, starts = rows[near], starts[near]
     if thorough:
         more_rows, extra = _random_starts(arm, q[more])
         rows, starts = np.concatenate([rows, more[more_rows]]), np.concatenate([starts, extra])
