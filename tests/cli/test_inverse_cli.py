@@ -385,9 +385,12 @@ STEP = ["--step", "20", "--no-distance"]
         (["ik", "--xyz", *XYZ, "--rpy", "0", "0", *PSI], "--rpy takes 3 numbers (degrees), got 2"),
         (["ik", "--xyz", *XYZ, *PSI], "give the orientation as --rpy R P Y (deg) or --quat W X Y Z"),
         (["ik", *POSE_ARGS, "--rpy", "0", "0", "0", *PSI], "--quat W X Y Z, one of them"),
-        (["ik", "--xyz", *XYZ, "--quat", "2", "0", "0", "0", *PSI], "the quaternion's norm is 2, not 1"),
-        (["ik", "--xyz", *XYZ, "--quat", "0", "0", "0", "0", *PSI], "the quaternion's norm is 0, not 1"),
-        (["ik", "--xyz", *XYZ, "--quat", "1e200", "1e200", "0", "0", *PSI], "norm is 1.41421e+200, not 1"),
+        (["ik", "--xyz", *XYZ, "--quat", "2", "0", "0", "0", *PSI], "--quat: quaternion norm 2 is not 1"),
+        (["ik", "--xyz", *XYZ, "--quat", "0", "0", "0", "0", *PSI], "--quat: quaternion norm 0 is not 1"),
+        (
+            ["ik", "--xyz", *XYZ, "--quat", "1e200", "1e200", "0", "0", *PSI],
+            "quaternion norm 1.41421e+200 is not 1",
+        ),
         (["ik", "--xyz", *XYZ, "--quat", "1", "0", "0", *PSI], "--quat takes 4 numbers (w x y z), got 3"),
         (["ik", "--xyz", "--quat", *QUAT, *PSI], "argument --xyz: expected at least one argument"),
         # the configuration

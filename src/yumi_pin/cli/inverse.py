@@ -12,7 +12,6 @@ import math
 import sys
 
 import numpy as np
-import pinocchio as pin
 
 from yumi_pin.arms import YUMI
 from yumi_pin.cli.args import (
@@ -34,7 +33,8 @@ from yumi_pin.cli.inverse_output import (
 from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.cli.limits import check_limits
 from yumi_pin.cli.pose_args import add_joint_values, parse_pose
-from yumi_pin.errors import RepresentationSingularityError
+from yumi_pin.errors import InputError, RepresentationSingularityError
+from yumi_pin.geometry import pose_matrix
 from yumi_pin.inverse import IKSolution, arm_angle_map, best_arm_angle, escape, ik
 from yumi_pin.inverse.rapid import RapidError, parse_jointtarget, parse_robtarget
 from yumi_pin.redundancy import CONVENTIONS
@@ -79,17 +79,12 @@ def _pose(args: argparse.Namespace) -> tuple[np.ndarray, float | None]:
     xyz = _numbers(args.xyz, 3, "--xyz", "millimetres")
     if (args.rpy is None) == (args.quat is None):
         raise UsageError("give the orientation as --rpy R P Y (deg) or --quat W X Y Z, one of them")
-    pose = np.eye(4)
-    pose[:3, 3] = xyz / 1000.0
     if args.rpy is not None:
-        r, p, y = np.radians(_numbers(args.rpy, 3, "--rpy", "degrees"))
-        pose[:3, :3] = pin.rpy.rpyToMatrix(r, p, y)
-    else:
-        w = _numbers(args.quat, 4, "--quat", "w x y z")
-        norm = math.hypot(*w)  # no overflow for huge components
-        if not abs(norm - 1.0) <= 1e-3:
-            raise UsageError(f"--quat: the quaternion's norm is {norm:.6g}, not 1 (within 1e-3)")
-        pose[:3, :3] = pin.Quaternion(*(w / norm)).toRotationMatrix()
+        return pose_matrix(xyz / 1000.0, rpy=np.radians(_numbers(args.rpy, 3, "--rpy", "degrees"))), None
+    try:
+        pose = pose_matrix(xyz / 1000.0, quaternion=_numbers(args.quat, 4, "--quat", "w x y z"))
+    except InputError as exc:
+        raise UsageError(f"--quat: {exc}") from None
     return pose, None
 
 

@@ -12,7 +12,14 @@ from yumi_pin.geometry.lines import (
     transversals,
 )
 from yumi_pin.geometry.relations import KINDS, LineRelation, describe
-from yumi_pin.geometry.rotations import cross3, matrix_to_quaternion, matrix_to_rpy
+from yumi_pin.geometry.rotations import (
+    cross3,
+    matrix_to_quaternion,
+    matrix_to_rpy,
+    pose_matrix,
+    rpy_to_matrix,
+    unit_quaternion,
+)
 
 __all__ = [
     "KINDS",
@@ -25,6 +32,9 @@ __all__ = [
     "matrix_to_quaternion",
     "matrix_to_rpy",
     "meeting_point",
+    "pose_matrix",
     "regulus_transversals",
+    "rpy_to_matrix",
     "transversals",
+    "unit_quaternion",
 ]

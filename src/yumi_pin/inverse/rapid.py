@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
 from yumi_pin.errors import InputError
-from yumi_pin.geometry import matrix_to_quaternion
+from yumi_pin.geometry import matrix_to_quaternion, unit_quaternion
 from yumi_pin.immutable import read_only
 from yumi_pin.validation import is_finite_number, real_array
 
@@ -136,11 +136,12 @@ def parse_robtarget(text: str) -> RobTarget:
     pos, quat, conf, ext = (
         _numbers(g, kind, n, *size) for g, n, size in zip(groups, names, sizes, strict=True)
     )
-    norm = math.hypot(*quat)
-    if not abs(norm - 1.0) <= 1e-3:
-        raise RapidError(f"{kind}: quaternion norm {norm:.6g} is not 1 (within 1e-3)")
+    try:
+        unit = unit_quaternion(quat)
+    except InputError as exc:
+        raise RapidError(f"{kind}: {exc}") from None
     conf = tuple(_integer(v, kind, name) for v, name in zip(conf, ("cf1", "cf4", "cf6", "cfx"), strict=True))
-    return RobTarget(np.array(pos) / 1000.0, np.array(quat) / norm, conf, tuple(ext))
+    return RobTarget(np.array(pos) / 1000.0, unit, conf, tuple(ext))
 
 
 def parse_jointtarget(text: str, *, arm: Arm | None = None) -> JointTarget:
