@@ -87,7 +87,7 @@ def quadrant_matches_of(s: IKSolution, conf) -> list[np.ndarray]:
     """The solution's representatives (within the limits, else q) whose axes 1, 4, 6 lie in the
     quadrants cf1, cf4, cf6 of a robtarget: ABB's documented meaning, read, never used to choose."""
     reps = s.alternatives if len(s.alternatives) else s.q[None, :]
-    return [r for r in reps if quadrant_matches(r, conf)]
+    return list(reps[quadrant_matches(reps, conf)])
 
 
 def print_solutions(

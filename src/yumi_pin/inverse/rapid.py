@@ -300,16 +300,19 @@ def robtarget_conf(
     return (*_quadrants(q, arm), 4 * (s2 < 0) + 2 * (s6 < 0) + (sdet < 0))
 
 
-def quadrant_matches(q: ArrayLike, conf: Sequence[int], *, arm: Arm | None = None) -> bool:
+def quadrant_matches(q: ArrayLike, conf: Sequence[int], *, arm: Arm | None = None) -> bool | np.ndarray:
     """True when ``q`` (rad, seed order) is in the quadrants cf1, cf4, cf6 of ``conf`` (ABB axes 1, 4, 6).
 
-    Only the three documented quadrants are checked; cfx is ignored (see :func:`cfx_label`). This
-    tests one solution; choosing among inverse-kinematics solutions is the caller's job.
+    Only the three documented quadrants are checked; cfx is ignored (see :func:`cfx_label`). For an
+    (N, n) stack (the representatives of a solution, say), an (N,) bool array. This tests
+    solutions; choosing among inverse-kinematics solutions is the caller's job.
     """
     arm = resolve(arm)
     conf = tuple(conf)
     if len(conf) not in (3, 4):
         raise RapidError(f"conf must be (cf1, cf4, cf6[, cfx]), got {len(conf)} values")
+    if np.ndim(q) == 2:
+        return np.array([_quadrants(row, arm) == tuple(conf[:3]) for row in np.asarray(q)], dtype=bool)
     return _quadrants(q, arm) == tuple(conf[:3])
 
 
