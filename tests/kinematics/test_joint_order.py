@@ -47,7 +47,7 @@ def test_yumi_in_abb_order_by_hand():
     found = to_abb(q)
     assert isinstance(found, AbbJoints) and found.eax_a == eax_a
     np.testing.assert_array_equal(from_abb(*found), q)
-    assert yumi_pin.kinematics.from_abb is from_abb and "to_abb" in yumi_pin.__all__
+    assert yumi_pin.kinematics.from_abb is from_abb and "to_abb" in yumi_pin.kinematics.__all__
 
 
 def test_the_same_permutation_as_a_rapid_jointtarget(random_poses):

@@ -144,7 +144,7 @@ def test_a_missing_tool_names_its_extra(backend):
     extra = BACKENDS[backend].extra
     code = (
         f"import sys; sys.modules[{backend!r}] = None\n"
-        "import yumi_pin\n"
+        "import yumi_pin.loaders\n"
         "try:\n"
         f"    yumi_pin.loaders.load_robot({backend!r})\n"
         "except ImportError as exc:\n"

@@ -39,17 +39,13 @@ from typing import TypeVar
 import numpy as np
 import pinocchio as pin
 
-from yumi_pin.arms.dh import DHRow, dh_frames
+from yumi_pin.arms.dh_form import dh_form
 from yumi_pin.arms.parts import VELOCITY_PLACEHOLDER
 from yumi_pin.errors import InputError
 from yumi_pin.files import input_file
 
 __all__ = ["URDFImportError", "import_chain"]
 
-_PARALLEL = 1e-9  # sine of the angle between two axes below which they are parallel
-_ON_LINE = 5e-14  # m (and of a unit vector): a frame's z axis on a joint axis; coincident axes
-_SNAP = 5e-14  # DH numbers below are 0, angles this near a multiple of pi/2 are one (14 snaps < 1e-12)
-_DEGENERATE_X = 1e-6  # B's x axis this close to axis 1 cannot give F0's x axis; B's y axis does
 _SELF_CHECK = 1e-9  # m (per m of reach) and of a rotation's entries: the arm against Pinocchio's model
 _SHOWN = 20  # link names listed in an error
 T = TypeVar("T")
@@ -206,72 +202,6 @@ def _tip_in_base(model: pin.Model, data: pin.Data, config: np.ndarray, base: int
     return data.oMf[base].actInv(data.oMf[tip]).homogeneous
 
 
-def _frame(x: np.ndarray, z: np.ndarray, origin: np.ndarray) -> np.ndarray:
-    for _ in range(2):  # twice: x may start near z, and F must be orthonormal to rounding
-        x = x - (x @ z) * z
-        x = x / np.linalg.norm(x)
-    out = np.eye(4)
-    out[:3, 0], out[:3, 1], out[:3, 2], out[:3, 3] = x, np.cross(z, x), z, origin
-    return out
-
-
-def _on_line(pose: np.ndarray, point: np.ndarray, axis: np.ndarray) -> bool:
-    """The z axis of ``pose`` lies on the line (point, signed axis)."""
-    off = np.linalg.norm(np.cross(pose[:3, 3] - point, axis))
-    return bool(np.linalg.norm(pose[:3, 2] - axis) <= _ON_LINE and off <= _ON_LINE)
-
-
-def _first_frame(point: np.ndarray, axis: np.ndarray) -> np.ndarray | None:
-    """F0 in B, or None when F0 is B."""
-    if _on_line(np.eye(4), point, axis):
-        return None
-    ex, ey = np.eye(3)[0], np.eye(3)[1]
-    x = ex if np.linalg.norm(np.cross(ex, axis)) > _DEGENERATE_X else ey
-    return _frame(x, axis, point - (point @ axis) * axis)
-
-
-def _next_frame(prev: np.ndarray, point: np.ndarray, axis: np.ndarray) -> np.ndarray:
-    """F_i in B from F_(i-1) and the line (point, signed direction) of the next axis: the DH step."""
-    o, xp, yp, zp = prev[:3, 3], prev[:3, 0], prev[:3, 1], prev[:3, 2]
-    c = np.cross(zp, axis)
-    s = np.linalg.norm(c)
-    if s > _PARALLEL:  # the common normal
-        w0, b = o - point, zp @ axis
-        t = (b * (axis @ w0) - zp @ w0) / (s * s)
-        foot = point + ((axis @ w0) + b * t) * axis
-        x, gap = c / s, (foot - (o + t * zp)) @ (c / s)
-        # from line i-1 to line i; intersecting: the sign that turns x_(i-1) least, +90 deg on a tie
-        sign = gap if abs(gap) >= _SNAP else (x @ xp if abs(x @ xp) > _ON_LINE else x @ yp)
-        return _frame(math.copysign(1.0, sign) * x, axis, foot)
-    foot = point + ((o - point) @ axis) * axis  # parallel: the normal through o_(i-1)
-    gap = foot - o - ((foot - o) @ axis) * axis
-    return _frame(gap if np.linalg.norm(gap) > _ON_LINE else xp, axis, foot)
-
-
-def _clean(value: float, angle: bool) -> float:
-    if not math.isfinite(value):
-        return value
-    if abs(value) < _SNAP:
-        return 0.0
-    if angle:
-        k = round(value / (math.pi / 2))
-        if abs(value - k * math.pi / 2) < _SNAP:
-            return (0.0, math.pi / 2, math.pi, -math.pi / 2)[k % 4]
-    return float(f"{value:.15g}")
-
-
-def _row(i: int, t: np.ndarray) -> DHRow:
-    """DH row i from F_i in F_(i-1) (which has the DH form up to rounding)."""
-    theta = math.atan2(t[1, 0], t[0, 0])
-    alpha = math.atan2(t[2, 1], t[2, 2])
-    a = t[0, 3] * math.cos(theta) + t[1, 3] * math.sin(theta)
-    return DHRow(i, _clean(theta, True), _clean(float(t[2, 3]), False), _clean(a, False), _clean(alpha, True))
-
-
-def _stored(pose: np.ndarray | None) -> tuple[tuple[float, ...], ...] | None:
-    return None if pose is None else tuple(tuple(float(v) + 0.0 for v in row) for row in pose)
-
-
 def _free(name: str, taken: set[str]) -> str:
     return _free(name + "_dh", taken) if name in taken else name
 
@@ -296,20 +226,6 @@ def _chain_lines(model, data, chain, fb, ft, where) -> tuple[list[int], list, np
     return ids, lines, tip_pose
 
 
-def _dh_form(lines, tip_pose) -> tuple[list[DHRow], tuple | None, tuple | None]:
-    """DH rows, ``urdf_base_pose`` and ``urdf_tip_pose`` of the axis lines and the tip (in B)."""
-    first = _first_frame(*lines[0])
-    frames = [np.eye(4) if first is None else first]
-    for point, axis in lines[1:]:
-        frames.append(_next_frame(frames[-1], point, axis))
-    tip_on_axis = _on_line(tip_pose, *lines[-1])
-    frames.append(tip_pose if tip_on_axis else _next_frame(frames[-1], tip_pose[:3, 3], tip_pose[:3, 2]))
-    rows = [_row(i, np.linalg.solve(frames[i - 1], frames[i])) for i in range(1, len(frames))]
-    base_pose = _stored(first)
-    flange = (np.eye(4) if first is None else np.array(base_pose)) @ dh_frames([0.0] * len(rows), rows)[-1]
-    return rows, base_pose, None if tip_on_axis else _stored(np.linalg.solve(flange, tip_pose))
-
-
 def _limits(model: pin.Model, chain: list[_Joint], ids: list[int]) -> tuple[list, list, list]:
     """Lower and upper limits (rad) and speeds (rad/s) of the chain's joints."""
     lower, upper, speed = [], [], []
@@ -331,8 +247,7 @@ def import_chain(
     from_dh: Callable[..., T],
 ) -> T:
     """The arm (DH form, made by ``from_dh``: :meth:`yumi_pin.Arm.from_dh`, which
-    :meth:`yumi_pin.Arm.from_urdf` hands in, so this module does not import the arm's) of the serial
-    chain from link ``base`` to link ``tip`` of a URDF file.
+    :meth:`yumi_pin.Arm.from_urdf` hands in) of the chain from link ``base`` to link ``tip`` of a URDF.
 
     ``base`` defaults to the URDF's root link. ``tip`` defaults to the end of the one chain of
     revolute joints: from ``base`` walk down while exactly one child's subtree holds revolute or
@@ -369,7 +284,7 @@ def import_chain(
     data = model.createData()
     with np.errstate(all="ignore"):
         ids, lines, tip_pose = _chain_lines(model, data, chain, fb, ft, where)
-        rows, base_pose, tip_stored = _dh_form(lines, tip_pose)
+        rows, base_pose, tip_stored = dh_form(lines, tip_pose)
     robot = root.get("name") or model.name or path.stem
     n = len(rows)
     taken = {"base", "wcp", *(f"F{i}" for i in range(n + 1)), *(f"link_{i}" for i in range(1, n + 1))}

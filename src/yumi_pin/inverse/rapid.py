@@ -15,9 +15,8 @@ WRITES its own encoding of its label ``(s2, s6, sdet)`` (:func:`yumi_pin.config_
 ``cfx = 4*(s2 < 0) + 2*(s6 < 0) + (sdet < 0)``, 0..7, a component 0 (on a boundary) counting as
 +1 -- which is not ABB's: a cfx from RobotStudio need not mean this. READING keeps the digits as
 written; :func:`quadrant_matches` checks only the three documented quadrants and :func:`cfx_label`
-decodes yumi-pin's cfx. Neither chooses an inverse-kinematics solution; that is the caller's job.
-
-Joint values: radians, seed order (ABB axes 1, 2, 7, 3, 4, 5, 6); poses: 4x4 matrices in metres."""
+decodes yumi-pin's cfx; neither chooses an inverse-kinematics solution. Joint values: radians, seed
+order (ABB axes 1, 2, 7, 3, 4, 5, 6); poses: 4x4 matrices in metres."""
 
 from __future__ import annotations
 
@@ -50,12 +49,10 @@ __all__ = [
     "robtarget_conf",
 ]
 
-#: Decimal places :func:`format_robtarget` and :func:`format_jointtarget` write for every number
-#: (millimetres, quaternion components, degrees). The quaternion sets it: rounding each component
-#: to d decimals moves the rotation by up to ``2 * |dq| <= 2 * 2 * 0.5e-d`` rad (four components),
-#: 2e-9 rad at d = 9 -- not enough for a 1e-9 rad round trip -- and 2e-10 rad at d = 10. Positions
-#: then round to 5e-14 m and degrees to 1e-12 rad. (The controller stores a RAPID ``num`` in single
-#: precision; the digits make text round trips lossless within yumi-pin, not the controller exact.)
+#: Decimal places :func:`format_robtarget` and :func:`format_jointtarget` write for every number (mm,
+#: quaternion components, degrees). The quaternion sets it: rounding each component to d decimals
+#: turns the rotation by up to 2 * 2 * 0.5e-d rad, 2e-10 rad at d = 10 (d = 9 misses a 1e-9 rad round
+#: trip). The controller keeps a RAPID num in single precision: this makes text round trips exact.
 DIGITS = 10
 #: The value RAPID uses for an unused external axis.
 UNUSED = 9e9
@@ -303,17 +300,16 @@ def robtarget_conf(
 def quadrant_matches(q: ArrayLike, conf: Sequence[int], *, arm: Arm | None = None) -> bool | np.ndarray:
     """True when ``q`` (rad, seed order) is in the quadrants cf1, cf4, cf6 of ``conf`` (ABB axes 1, 4, 6).
 
-    Only the three documented quadrants are checked; cfx is ignored (see :func:`cfx_label`). For an
-    (N, n) stack (the representatives of a solution, say), an (N,) bool array. This tests
-    solutions; choosing among inverse-kinematics solutions is the caller's job.
+    Only the three documented quadrants are checked; cfx is ignored (see :func:`cfx_label`). An (N, n)
+    stack gives (N,) bools. Choosing among inverse-kinematics solutions is the caller's job.
     """
     arm = resolve(arm)
     conf = tuple(conf)
     if len(conf) not in (3, 4):
         raise RapidError(f"conf must be (cf1, cf4, cf6[, cfx]), got {len(conf)} values")
-    if np.ndim(q) == 2:
-        return np.array([_quadrants(row, arm) == tuple(conf[:3]) for row in np.asarray(q)], dtype=bool)
-    return _quadrants(q, arm) == tuple(conf[:3])
+    rows = np.asarray(q) if np.ndim(q) == 2 else [q]
+    found = np.array([_quadrants(row, arm) == tuple(conf[:3]) for row in rows], dtype=bool)
+    return found if np.ndim(q) == 2 else bool(found[0])
 
 
 def cfx_label(cfx: int) -> tuple[int, int, int]:
