@@ -99,16 +99,19 @@ print(seconds, flagged, peak_mb(), before)
 """
 
 
-def main() -> None:
-    rng = np.random.default_rng(2026)
-    out: dict = {
+def machine() -> dict:
+    """Where a benchmark ran: the platform and the versions that matter."""
+    return {
         "machine": platform.platform(),
         "python": platform.python_version(),
         "pinocchio": pin.__version__,
         "yumi_pin": yumi_pin.__version__,
-        "numba": have_numba(),
-        "quick": QUICK,
     }
+
+
+def main() -> None:
+    rng = np.random.default_rng(2026)
+    out: dict = {**machine(), "numba": have_numba(), "quick": QUICK}
     q = rng.uniform(YUMI.lower, YUMI.upper, (N_SCREEN, 7))
     screen(q[:10])  # compile
     bare = bare_loop(q[:N_BARE])

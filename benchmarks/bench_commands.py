@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import json
 import os
-import platform
 import subprocess
 import sys
 import tempfile
@@ -26,34 +25,20 @@ import time
 from pathlib import Path
 
 import numpy as np
-import pinocchio as pin
 
 import yumi_pin
 import yumi_pin.seed
 from yumi_pin import YUMI
 from yumi_pin.batch import classify_batch, screen
-from yumi_pin.kinematics import arm_model
 
 sys.path.insert(0, str(Path(__file__).parent))
-from bench_batch import flagged_mix
+from bench_batch import bare_loop, flagged_mix, machine
 
 RESULTS = Path(__file__).parent / "results" / "commands.json"
 QUICK = "--quick" in sys.argv
 N_FILE = 20_000 if QUICK else 100_000
 N_SCREEN = 2_000_000 if QUICK else 10_000_000
 N_BARE = 5_000 if QUICK else 20_000
-
-
-def bare_loop(q: np.ndarray) -> float:
-    """Poses/s of the loop a user would write: a Pinocchio Jacobian and an SVD per pose."""
-    model = arm_model(YUMI)
-    data = model.createData()
-    frame = model.getFrameId(YUMI.tool_link)
-    start = time.perf_counter()
-    for row in q:
-        j = pin.computeFrameJacobian(model, data, row, frame, pin.LOCAL_WORLD_ALIGNED)
-        np.linalg.svd(j, compute_uv=False)
-    return len(q) / (time.perf_counter() - start)
 
 
 def command(argv: list[str], cache: str) -> tuple[float, str]:
@@ -71,14 +56,7 @@ def command(argv: list[str], cache: str) -> tuple[float, str]:
 
 def main() -> None:
     rng = np.random.default_rng(2026)
-    out: dict = {
-        "machine": platform.platform(),
-        "python": platform.python_version(),
-        "pinocchio": pin.__version__,
-        "yumi_pin": yumi_pin.__version__,
-        "cores": os.cpu_count(),
-        "quick": QUICK,
-    }
+    out: dict = {**machine(), "cores": os.cpu_count(), "quick": QUICK}
     q = rng.uniform(YUMI.lower, YUMI.upper, (N_FILE, 7))
     bare = bare_loop(q[:N_BARE])
     out["bare_loop_poses_per_s"] = bare

@@ -53,6 +53,11 @@ def _m(x: float) -> str:
     return f"{x / 1e6:.2f} M"
 
 
+def met(ok: bool) -> str:
+    """A target's verdict in a table."""
+    return "met" if ok else "**missed**"
+
+
 def false_positives() -> str:
     fp = _results()["false_positives"]
     by = fp["by_tolerance"]
@@ -71,9 +76,6 @@ def false_positives() -> str:
 def speed() -> str:
     r = _results()
     s, c, big, p = r["screen"], r["classify_batch_flagged"], r["ten_million"], r["check_path"]
-
-    def met(ok: bool) -> str:
-        return "met" if ok else "**missed**"
 
     rows = [
         "| what | measured | target | |",
@@ -104,9 +106,6 @@ def commands() -> str:
     """The commands as users run them, in a fresh process, cold and warm (``bench_commands.py``)."""
     r = json.loads(COMMANDS.read_text(encoding="utf-8"))
     f, p = r["classify_file"], r["check_path_200_s"]
-
-    def met(ok: bool) -> str:
-        return "met" if ok else "**missed**"
 
     rows = [
         "| command (a fresh process) | cold: numba compiles | warm: the disk cache | target | |",
