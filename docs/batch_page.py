@@ -67,7 +67,7 @@ def false_positives() -> str:
         f"{fp['singular_by_classify']} of them singular, so the false-positive rate is "
         f"{100 * fp['false_positive_rate']:.2f}% of all poses (the target: at most "
         f"{100 * fp['target_false_positive_rate']:.0f}%). The flagged share at other tolerances: "
-        + ", ".join(f"{100 * v:.2f}% at {k} deg" for k, v in by.items())
+        + ", ".join(f"{100 * v:.2g}% at {k} deg" for k, v in by.items())
         + ". `classify_batch` runs the full analysis on every flagged pose, so false positives cost "
         "time, never a wrong answer."
     )
