@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import itertools
+import math
 import sys
 from collections.abc import Iterator
 from typing import TextIO
@@ -17,9 +18,9 @@ from typing import TextIO
 import numpy as np
 
 from yumi_pin.arms import YUMI, Arm
-from yumi_pin.batch import classify_batch
-from yumi_pin.cli.args import UsageError, non_negative, whole_number
-from yumi_pin.cli.batch_output import make_writer
+from yumi_pin.batch import check_path, classify_batch
+from yumi_pin.cli.args import UsageError, add_arm, add_tol, arm_of, non_negative, plot_path, whole_number
+from yumi_pin.cli.batch_output import make_writer, path_summary, plot_path_report, write_samples
 from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.cli.json_output import dumps
 from yumi_pin.cli.limits import add_strict_limits, check_stack_limits, describe_outside, warn
@@ -176,18 +177,10 @@ def _read_path(args: argparse.Namespace, arm: Arm):
 
 def check_path_command(args: argparse.Namespace) -> int:
     """``check-path FILE``: exit 1 when the path meets a singular pose, 0 when it does not."""
-    import math
-
-    from yumi_pin.batch import check_path
-    from yumi_pin.cli.args import arm_of
-    from yumi_pin.cli.batch_output import path_summary, plot_path_report, write_samples
-
     engine = _engine(args.engine)
     arm = arm_of(args)
     order = JointOrder.of(args, arm)
     if args.plot is not None:
-        from yumi_pin.cli.args import plot_path
-
         plot_path(args.plot)  # checked before the work
     q, t, labels = _read_path(args, arm)
     within = check_stack_limits(args, arm, q, labels)
@@ -231,8 +224,6 @@ def check_path_command(args: argparse.Namespace) -> int:
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
     """Register ``check-path``."""
-    from yumi_pin.cli.args import add_arm, add_tol
-
     p = sub.add_parser(
         "check-path",
         help="check a joint trajectory for singular poses, configuration changes and arm-angle jumps; "

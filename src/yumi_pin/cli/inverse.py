@@ -24,6 +24,7 @@ from yumi_pin.cli.args import (
 )
 from yumi_pin.cli.inverse_output import (
     dumps,
+    plot_map,
     plot_path,
     print_escape,
     print_map,
@@ -203,8 +204,6 @@ def _cmd_arm_angles(args: argparse.Namespace) -> int:
     except (RepresentationSingularityError, ValueError) as exc:
         raise UsageError(str(exc)) from None
     if args.plot is not None:
-        from yumi_pin.cli.inverse_output import plot_map
-
         plot_map(m, args.plot, best)
     print_map(m, args.json, best, order)
     return 0 if m.intervals else 1

@@ -10,7 +10,9 @@ import sys
 
 from yumi_pin.arms import urdf_string
 from yumi_pin.cli.args import UsageError, add_arm, arm_of, one_line
+from yumi_pin.errors import MissingExtraError
 from yumi_pin.files import write_text
+from yumi_pin.kinematics.srdf import srdf_string
 
 __all__ = ["add_commands"]
 
@@ -34,14 +36,11 @@ def _cmd_urdf(args: argparse.Namespace) -> int:
 
 
 def _cmd_srdf(args: argparse.Namespace) -> int:
-    from yumi_pin.kinematics.srdf import srdf_string
-
     return _write(args, srdf_string(arm_of(args)))
 
 
 def _cmd_mjcf(args: argparse.Namespace) -> int:
-    from yumi_pin.errors import MissingExtraError
-    from yumi_pin.loaders.mujoco import mjcf_string
+    from yumi_pin.loaders.mujoco import mjcf_string  # MuJoCo is an optional extra
 
     arm = arm_of(args)
     try:
