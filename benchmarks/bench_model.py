@@ -37,7 +37,7 @@ def best_of(fn, poses: np.ndarray, repeat: int = 5) -> float:
 def main() -> None:
     rng = np.random.default_rng(0)
     poses = rng.uniform(yumi_pin.YUMI.lower, yumi_pin.YUMI.upper, size=(2000, 7))
-    model = yumi_pin.kinematics.load_model()
+    model = yumi_pin.kinematics.build_model()
     data = model.createData()
     tool = model.getFrameId("tool0")
 

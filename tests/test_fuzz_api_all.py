@@ -55,6 +55,8 @@ CALL_SECONDS = 10.0
 #: Public callables that are not fuzzed, and why.
 NOT_FUZZED = {
     "paper_examples": "takes no arguments",
+    "dh_frames": "deprecated: yumi_pin.kinematics.frames (fuzzed)",
+    "load_model": "deprecated: yumi_pin.kinematics.build_model (fuzzed, urdf= too)",
 }
 
 
@@ -560,7 +562,7 @@ OVERRIDES: dict[tuple[str, str], st.SearchStrategy] = {
     ("tables", "tol_deg"): numbers().filter(lambda v: not (isinstance(v, float | int) and abs(v) > 10)),
     ("move_arm_angle", "delta"): numbers().filter(lambda v: not (isinstance(v, float) and 1 < abs(v) < 1e6)),
     ("escape", "q"): st.one_of(_good_q(), poses()),
-    ("load_model", "path"): st.sampled_from(URDFS),
+    ("build_model", "urdf"): st.one_of(st.none(), st.sampled_from(URDFS)),
     ("load_models", "path"): st.sampled_from(URDFS),
     # the search of the other solutions takes 7 to 14 s at a pose with q2 = q6 = 0
     ("escape", "other_solutions"): st.sampled_from([False, 0, None, "", []]),

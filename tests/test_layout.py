@@ -18,7 +18,7 @@ MODULES = sorted(p for p in SRC.rglob("*.py") if "__pycache__" not in p.parts)
 LAYERS = [
     {"tolerances", "resolution", "vocabulary", "errors", "validation", "immutable", "files"},
     {"arms", "geometry"},
-    {"kinematics"},
+    {"kinematics", "pose_files"},
     {"redundancy"},
     {"singularities"},
     {"inverse"},

@@ -14,7 +14,7 @@ import yourdfpy
 
 from yumi_pin import YUMI
 from yumi_pin.arms import urdf_string, write_urdf
-from yumi_pin.kinematics import URDF_PATH, dh_frames
+from yumi_pin.kinematics import URDF_PATH
 
 COMMITTED = Path(__file__).resolve().parents[2] / "urdf" / "yumi_single_arm.urdf"
 DH_TABLE, JOINTS, JOINT_NAMES, LINK_NAMES = YUMI.dh, YUMI.joints, YUMI.joint_names, YUMI.link_names
@@ -149,7 +149,7 @@ def test_three_tools_agree_with_the_dh_product(random_poses, mj, ydf):
     tool = model.getFrameId(TOOL_LINK)
     wcp = model.getFrameId(WCP_LINK)
     for q in random_poses(100, full_circle=True):
-        dh = dh_frames(q)
+        dh = YUMI.dh_frames(q)
         pin.framesForwardKinematics(model, data, q)
         np.testing.assert_allclose(data.oMf[tool].homogeneous, dh[7], rtol=0, atol=1e-12)
         np.testing.assert_allclose(data.oMf[wcp].homogeneous, dh[6], rtol=0, atol=1e-12)

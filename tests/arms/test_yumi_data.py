@@ -13,7 +13,6 @@ import yumi_pin
 from yumi_pin import YUMI
 from yumi_pin.arms import dh_head, dh_tail, dh_transform, exact_cos_sin
 from yumi_pin.arms.yumi import DIMENSIONS, SEED_TO_ABB_AXIS
-from yumi_pin.kinematics import dh_frames
 
 SRC = Path(yumi_pin.__file__).parent
 YUMI_DATA = SRC / "arms" / "yumi"
@@ -46,13 +45,13 @@ def test_dh_table_is_the_seeds_table_1():
 
 
 def test_zero_pose_puts_tool0_where_robotstudio_does():
-    tool0 = dh_frames(np.zeros(7))[-1]
+    tool0 = YUMI.dh_frames(np.zeros(7))[-1]
     np.testing.assert_allclose(tool0[:3, 3] * 1000, [341.5, 0, 598], atol=1e-9)
 
 
 def test_dh_frames_are_rigid_transforms(random_poses):
     for q in random_poses(20, full_circle=True):
-        for frame in dh_frames(q):
+        for frame in YUMI.dh_frames(q):
             rot = frame[:3, :3]
             np.testing.assert_allclose(rot @ rot.T, np.eye(3), atol=1e-14)
             assert np.linalg.det(rot) == pytest.approx(1.0)
@@ -63,12 +62,12 @@ def test_joint_axis_i_is_z_of_frame_i_minus_1(random_poses):
     # Rotating joint i about z_{i-1} leaves F_{i-1} and the z_{i-1} axis of every later frame's
     # parent chain in place: F_{i-1} does not depend on q_i.
     q = random_poses(1)[0]
-    base = dh_frames(q)
+    base = YUMI.dh_frames(q)
     for i in range(7):
         moved = q.copy()
         moved[i] += 0.3
-        np.testing.assert_allclose(dh_frames(moved)[: i + 1], base[: i + 1], atol=1e-15)
-        assert not np.allclose(dh_frames(moved)[i + 1], base[i + 1])
+        np.testing.assert_allclose(YUMI.dh_frames(moved)[: i + 1], base[: i + 1], atol=1e-15)
+        assert not np.allclose(YUMI.dh_frames(moved)[i + 1], base[i + 1])
 
 
 def test_head_and_tail_compose_eq_3(rng):

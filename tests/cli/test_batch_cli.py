@@ -13,7 +13,8 @@ from hypothesis import strategies as st
 
 import yumi_pin as y
 from conftest import option_lists, run_main, warnings_only
-from yumi_pin.cli import batch, main, poses
+from yumi_pin import pose_files as poses
+from yumi_pin.cli import main
 from yumi_pin.seed import paper_example, paper_examples
 
 
@@ -98,14 +99,14 @@ def test_streamed_in_chunks_with_the_same_result(capsys, poses_csv, monkeypatch,
     path, q = poses_csv
     code, whole, _ = run(capsys, "classify", "--file", str(path), "--format", "jsonl")
     monkeypatch.setattr(poses, "CHUNK_ROWS", 7)
-    monkeypatch.setattr(poses.iter_pose_chunks, "__defaults__", (y.YUMI, 7, False))
-    monkeypatch.setattr(batch.checked_pose_chunks, "__defaults__", (y.YUMI, 7, False))
+    monkeypatch.setattr(poses.iter_pose_chunks, "__defaults__", (False, None, 7, False))
+    monkeypatch.setattr(poses.checked_pose_chunks, "__defaults__", (False, None, 7, False))
     code, chunked, _ = run(capsys, "classify", "--file", str(path), "--format", "jsonl")
     assert code == 0
     assert_same_records(
         [json.loads(x) for x in chunked.splitlines()], [json.loads(x) for x in whole.splitlines()]
     )
-    monkeypatch.setattr(batch, "KEPT_ROWS", 10)  # too long to keep from the checking pass: read again
+    monkeypatch.setattr(poses.reading, "KEPT_ROWS", 10)  # too long to keep from the checking pass: read again
     code, again, _ = run(capsys, "classify", "--file", str(path), "--format", "jsonl")
     assert code == 0 and again == chunked
     npy = tmp_path / "poses.npy"
@@ -118,7 +119,7 @@ def test_streamed_in_chunks_with_the_same_result(capsys, poses_csv, monkeypatch,
 
 
 def test_a_bad_row_is_named_before_anything_is_classified_or_written(capsys, tmp_path, monkeypatch):
-    monkeypatch.setattr(poses.iter_pose_chunks, "__defaults__", (y.YUMI, 3, False))  # chunks of 3 rows
+    monkeypatch.setattr(poses.iter_pose_chunks, "__defaults__", (False, None, 3, False))  # chunks of 3 rows
     good = [",".join(map(str, e.q_deg)) for e in paper_examples()[:5]]
     path = tmp_path / "bad.csv"
     path.write_text("q1,q2,q3,q4,q5,q6,q7\n" + "\n".join(good) + "\n1,2,3,4,5,oops,7\n" + good[0] + "\n")

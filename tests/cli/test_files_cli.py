@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 import yumi_pin
 import yumi_pin.kinematics
 from conftest import run_main
-from yumi_pin.cli import poses
+from yumi_pin import pose_files as poses
 
 HEADER = "q1,q2,q3,q4,q5,q6,q7\n"
 POSE = "30,0,30,-90,30,0,30\n"
@@ -254,9 +254,9 @@ def test_old_mac_line_ends_are_lines_too(tmp_path):
 
 def test_load_model_says_the_file_does_not_exist(tmp_path, capfd):
     with pytest.raises(ValueError, match=r"nope\.urdf: no such file$"):
-        yumi_pin.kinematics.load_model(str(tmp_path / "nope.urdf"))
+        yumi_pin.kinematics.build_model(urdf=str(tmp_path / "nope.urdf"))
     with pytest.raises(ValueError, match="is a folder, not a file"):
-        yumi_pin.kinematics.load_model(tmp_path)
+        yumi_pin.kinematics.build_model(urdf=tmp_path)
     assert "does not exist" not in capfd.readouterr().err  # Pinocchio never got to say it
 
 

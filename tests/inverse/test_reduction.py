@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 import yumi_pin
+from yumi_pin.arms.dh import dh_frames
 from yumi_pin.arms.yumi import variant
-from yumi_pin.inverse.reduction import BRANCHES, chain, evaluate, pose_errors, structure, target
+from yumi_pin.inverse.reduction import BRANCHES, evaluate, pose_errors, structure, target
 from yumi_pin.inverse.search import wrap
 
 ARM = yumi_pin.YUMI
@@ -55,9 +56,9 @@ def test_one_branch_gives_back_the_joints_and_zero_residual():
         assert np.allclose(out["h4"][b], ARM.dh_frames(q)[3][:3, 2], atol=1e-9)
 
 
-def test_the_vectorised_chain_is_the_dh_chain():
+def test_the_residuals_read_the_one_dh_chain():
     q = np.random.default_rng(1).uniform(-3, 3, (5, 7))
-    frames = chain(ARM.dh, q)
+    frames = dh_frames(q, ARM.dh)
     for k in range(5):
         assert np.allclose(frames[k], ARM.dh_frames(q[k]), atol=1e-14)
         assert np.allclose(pose_errors(frames[k : k + 1], yumi_pin.fk(q[k])), 0.0, atol=1e-14)

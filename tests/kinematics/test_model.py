@@ -10,28 +10,29 @@ from yumi_pin import YUMI, fk, jacobian, within_limits
 from yumi_pin.geometry import matrix_to_rpy
 from yumi_pin.kinematics import (
     as_joint_vector,
-    dh_frames,
+    build_model,
     frame_placement,
     frames,
     joint_placements,
-    load_model,
     load_models,
+    urdf_path,
 )
 
 
-def test_load_model_has_dh_frames():
-    model = load_model()
+def test_build_model_has_dh_frames():
+    model = build_model(urdf=urdf_path())  # the committed file: the same model as the generated URDF
     assert model.nq == 7
     for name in (*YUMI.dh_frame_names, "base_link", "tool0", "wcp"):
         assert model.existFrame(name)
-    assert load_model() is not model  # a fresh model every call
+    assert build_model() is not model  # a fresh model every call
+    assert [f.name for f in build_model().frames] == [f.name for f in model.frames]
     model, collision, visual = load_models()
     assert visual.ngeoms > collision.ngeoms > 0  # the housings are drawn, not checked
 
 
 def test_fk_and_frames_equal_the_dh_product(random_poses):
     for q in random_poses(200, full_circle=True):
-        dh = dh_frames(q)
+        dh = YUMI.dh_frames(q)
         np.testing.assert_allclose(fk(q), dh[7], rtol=0, atol=1e-12)
         np.testing.assert_allclose(frames(q), dh, rtol=0, atol=1e-12)
         np.testing.assert_allclose(frame_placement(q, "wcp")[:3, 3], dh[6][:3, 3], rtol=0, atol=1e-12)
@@ -39,7 +40,7 @@ def test_fk_and_frames_equal_the_dh_product(random_poses):
 
 def test_joint_placements_lie_on_the_dh_axes(random_poses):
     q = random_poses(1)[0]
-    dh = dh_frames(q)
+    dh = YUMI.dh_frames(q)
     for i, pose in enumerate(joint_placements(q)):
         # joint frame i: z along z_{i-1}, origin = F_{i-1} moved by d_i along it
         np.testing.assert_allclose(pose[:3, 2], dh[i][:3, 2], atol=1e-14)
@@ -65,7 +66,7 @@ def test_jacobian_columns_are_the_screw_motions_of_fk(random_poses):
 
 
 def test_jacobian_in_other_frames(random_poses):
-    model = load_model()
+    model = build_model()
     data = model.createData()
     tool = model.getFrameId("tool0")
     for q in random_poses(20, full_circle=True):
@@ -148,3 +149,14 @@ def test_results_do_not_alias_the_shared_model_data():
     jacobian(np.ones(7))
     np.testing.assert_allclose(zero[:3, 3] * 1000, [341.5, 0, 598], atol=1e-9)
     np.testing.assert_allclose(jacobian(np.zeros(7))[:3], 2.0 * j_zero[:3])
+
+
+def test_the_deprecated_builders_warn_and_name_the_one_way():
+    import yumi_pin.kinematics as k
+
+    with pytest.warns(DeprecationWarning, match="is yumi_pin.kinematics.build_model"):
+        model = k.load_model()
+    assert [f.name for f in model.frames] == [f.name for f in build_model().frames]
+    q = np.radians([10.0, 20, 30, 40, 50, 60, 70])
+    with pytest.warns(DeprecationWarning, match="is yumi_pin.kinematics.frames"):
+        assert np.array_equal(k.dh_frames(q), YUMI.dh_frames(q))

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from yumi_pin import YUMI, jacobian, joint_axes
-from yumi_pin.kinematics import dh_frames, seed_screws, singular_value_ratio, singular_values
+from yumi_pin.kinematics import seed_screws, singular_value_ratio, singular_values
 from yumi_pin.seed import paper_examples
 
 
@@ -40,7 +40,7 @@ def test_joint_axes_are_the_jacobian_columns(random_poses):
 
 def test_joint_axes_geometry(random_poses):
     q = random_poses(1)[0]
-    dh = dh_frames(q)
+    dh = YUMI.dh_frames(q)
     for i, line in enumerate(joint_axes(q)):
         assert np.linalg.norm(line.direction) == pytest.approx(1.0)
         np.testing.assert_allclose(line.direction, dh[i][:3, 2], atol=1e-14)

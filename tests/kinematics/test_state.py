@@ -132,13 +132,13 @@ def test_a_state_with_another_arm_is_refused_everywhere():
     s = State(np.zeros(7), srs)
     for fn in (
         yumi_pin.within_limits,
-        yumi_pin.kinematics.dh_frames,
+        yumi_pin.kinematics.frames,
         yumi_pin.kinematics.as_joint_vector,
         yumi_pin.kinematics.seed_screws,
     ):
         with pytest.raises(ArmMismatchError):
             fn(s, arm=YUMI)
-    np.testing.assert_allclose(yumi_pin.kinematics.dh_frames(s), srs.dh_frames(np.zeros(7)), atol=0)
+    np.testing.assert_allclose(yumi_pin.kinematics.frames(s), srs.dh_frames(np.zeros(7)), atol=1e-12)
     np.testing.assert_allclose(
         yumi_pin.kinematics.seed_screws(s), s.jacobian("seed_F4", angular_first=True), atol=1e-12
     )

@@ -17,6 +17,7 @@ from yumi_pin import __version__
 from yumi_pin.cli import atlas, batch, collision, inverse, kinematics, model, rank, singularities, viz
 from yumi_pin.cli.args import Parser, UsageError, one_line
 from yumi_pin.cli.limits import flush_warnings
+from yumi_pin.pose_files import PoseFileError
 
 __all__ = ["build_parser", "main"]
 
@@ -61,7 +62,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         code = args.func(args)
         flush_warnings(args)
         return code
-    except UsageError as exc:
+    except (UsageError, PoseFileError) as exc:  # PoseFileError: a pose file's line, named
         print(f"yumi-pin {args.command}: error: {one_line(str(exc))}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader went away (yumi-pin ... | head): stop quietly

@@ -19,7 +19,6 @@ from yumi_pin.errors import YumiPinError
 from yumi_pin.files import output_file
 from yumi_pin.redundancy import REFERENCES
 from yumi_pin.tolerances import TOL_DEG
-from yumi_pin.validation import MAX_JOINT
 
 __all__ = [
     "Parser",
@@ -57,20 +56,6 @@ class Parser(argparse.ArgumentParser):
 
     def error(self, message: str) -> None:  # type: ignore[override]
         self.exit(2, f"{self.prog}: error: {one_line(message)} (see {self.prog} --help)\n")
-
-
-def joint_bound(radians: bool) -> float:
-    """The largest joint value taken (:data:`yumi_pin.validation.MAX_JOINT`), in radians or degrees."""
-    return MAX_JOINT if radians else math.degrees(MAX_JOINT)
-
-
-def too_large(name: str, value: float, radians: bool) -> str:
-    """What is wrong with a joint value beyond :func:`joint_bound`, in the unit it was typed in."""
-    unit = "radians" if radians else "degrees"
-    return (
-        f"{name} = {value:g} {unit} is beyond +-{joint_bound(radians):.3g} {unit}, where a float no longer "
-        "resolves an angle (wrap it into one turn)"
-    )
 
 
 def parse_reference(text: str) -> str | np.ndarray:

@@ -1,6 +1,6 @@
 """The batch commands: ``classify --file`` on the batch engine, and ``check-path``.
 
-Files are read, classified and written a chunk at a time (:mod:`yumi_pin.cli.poses`,
+Files are read, classified and written a chunk at a time (:mod:`yumi_pin.pose_files`,
 :mod:`yumi_pin.cli.batch_output`), so memory stays flat on a file of ten million rows. A progress
 bar (tqdm, when installed) goes to stderr when it is a terminal, unless ``--quiet``.
 """
@@ -24,16 +24,14 @@ from yumi_pin.cli.batch_output import make_writer, path_summary, plot_path_repor
 from yumi_pin.cli.joint_order import JointOrder, add_abb
 from yumi_pin.cli.json_output import dumps
 from yumi_pin.cli.limits import add_strict_limits, check_stack_limits, describe_outside, warn
-from yumi_pin.cli.poses import CHUNK_ROWS, PoseChunk, count_poses, iter_pose_chunks
 from yumi_pin.files import output_file
+from yumi_pin.pose_files import checked_pose_chunks, count_poses, read_poses
 from yumi_pin.singularities.screening import ENGINES, engine_of
 
 __all__ = [
-    "KEPT_ROWS",
     "add_batch_options",
     "add_commands",
     "check_path_command",
-    "checked_pose_chunks",
     "classify_file",
     "open_output",
     "progress_bar",
@@ -95,54 +93,27 @@ def open_output(path: str | None) -> Iterator[TextIO]:
         yield handle
 
 
-#: :func:`checked_pose_chunks` keeps a file of at most this many rows from its checking pass (about
-#: 60 MB); a longer one is read again, so memory stays flat.
-KEPT_ROWS: int = 1_000_000
-
-
-def checked_pose_chunks(
-    path_text: str,
-    radians: bool,
-    arm: Arm = YUMI,
-    rows: int = CHUNK_ROWS,
-    time_column: bool = False,
-    *,
-    abb: bool = False,
-) -> list[PoseChunk] | Iterator[PoseChunk]:
-    """:func:`iter_pose_chunks`, with the whole file read and checked first: a bad line anywhere is
-    refused (:class:`UsageError`) before any work starts, within a second or two for 100,000 rows.
-    The chunks of a file of at most :data:`KEPT_ROWS` rows are kept from that pass; a longer file
-    is read again, a chunk at a time."""
-    kept: list[PoseChunk] | None = []
-    count = 0
-    for chunk in iter_pose_chunks(path_text, radians, arm, rows, time_column, abb=abb):
-        count += len(chunk.q)
-        if kept is not None and count <= KEPT_ROWS:
-            kept.append(chunk)
-        else:
-            kept = None
-    if kept is not None:
-        return kept
-    return iter_pose_chunks(path_text, radians, arm, rows, time_column, abb=abb)
-
-
-def _engine(name: str) -> str:
-    """``name`` checked (numba installed for ``numba``); ``auto`` stays ``auto``: the stack's size decides."""
+def _engine(name: str, poses: int) -> str:
+    """The engine ``name`` means for a file of ``poses`` poses, decided once for the whole file
+    (:func:`yumi_pin.singularities.screening.engine_of`: ``auto`` takes the numpy kernel where
+    loading the compiled one would cost more than it saves); numba checked installed for ``numba``."""
     try:
-        engine_of(name)
-        return name
+        return engine_of(name, poses)
     except ImportError as exc:
         raise UsageError(str(exc)) from None
 
 
 def classify_file(args: argparse.Namespace, kind: str, arm: Arm = YUMI) -> int:
     """``classify --file``: every pose of the file, through the batch engine, written as ``kind``."""
-    engine = _engine(args.engine)
+    if args.engine == "numba":
+        _engine(args.engine, 0)  # checked before the file is read
     order = JointOrder.of(args, arm)
-    chunks = iter(checked_pose_chunks(args.file, args.rad, arm, abb=order.abb))
+    chunks = iter(checked_pose_chunks(args.file, args.rad, arm, abb=order.abb, abb_name="--abb"))
     first = next(chunks)  # a bad file fails before anything is written
+    poses = count_poses(args.file)
+    engine = _engine(args.engine, poses)
     outside, total, example = 0, 0, None
-    with open_output(args.output) as out, progress_bar(count_poses(args.file), args.quiet) as advance:
+    with open_output(args.output) as out, progress_bar(poses, args.quiet) as advance:
         writer = make_writer(kind, out, len(first.q[0]), order)
         try:
             for chunk in itertools.chain([first], chunks):
@@ -167,22 +138,17 @@ def classify_file(args: argparse.Namespace, kind: str, arm: Arm = YUMI) -> int:
     return 0
 
 
-def _read_path(args: argparse.Namespace, arm: Arm):
-    chunks = list(iter_pose_chunks(args.file, args.rad, arm, time_column=True, abb=args.abb))
-    q = np.concatenate([c.q for c in chunks])
-    times = [c.t for c in chunks]
-    t = None if any(x is None for x in times) else np.concatenate(times)
-    return q, t, [label for c in chunks for label in c.labels]
-
-
 def check_path_command(args: argparse.Namespace) -> int:
     """``check-path FILE``: exit 1 when the path meets a singular pose, 0 when it does not."""
-    engine = _engine(args.engine)
+    if args.engine == "numba":
+        _engine(args.engine, 0)  # checked before the file is read
     arm = arm_of(args)
     order = JointOrder.of(args, arm)
     if args.plot is not None:
         plot_path(args.plot)  # checked before the work
-    q, t, labels = _read_path(args, arm)
+    poses = read_poses(args.file, args.rad, arm, time_column=True, abb=args.abb, abb_name="--abb")
+    q, t, labels = poses.q, poses.t, poses.labels
+    engine = _engine(args.engine, len(q))
     within = check_stack_limits(args, arm, q, labels)
     if not within.all() and not args.json:
         k = int(np.flatnonzero(~within)[0])

@@ -14,9 +14,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from yumi_pin.arms import YUMI, Arm
-from yumi_pin.cli.args import UsageError, accept_negative_numbers, joint_bound, too_large
+from yumi_pin.cli.args import UsageError, accept_negative_numbers
 from yumi_pin.cli.joint_order import ABB_HELP, JointOrder, add_abb, read_abb
 from yumi_pin.cli.limits import add_strict_limits
+from yumi_pin.pose_files import joint_bound, too_large
 
 __all__ = ["add_joint_values", "parse_pose"]
 

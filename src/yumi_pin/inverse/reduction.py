@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from yumi_pin.arms import Arm
-from yumi_pin.arms.dh import DHRow, dh_transform
+from yumi_pin.arms.dh import DHRow, cos_sin, dh_transform, exact_cos_sin
 from yumi_pin.errors import InputError
 from yumi_pin.geometry import Line, closest_points
 from yumi_pin.kinematics.model import memo
@@ -44,7 +44,7 @@ BRANCHES: tuple[tuple[int, int], ...] = ((1, 1), (1, -1), (-1, 1), (-1, -1))
 
 
 def _rx(alpha: float) -> np.ndarray:
-    c, s = math.cos(alpha), math.sin(alpha)
+    c, s = exact_cos_sin(alpha)
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
@@ -221,8 +221,7 @@ def evaluate(
     3x3 products are far slower in numpy.
     """
     r = s.rows
-    ca = [math.cos(row.alpha) for row in r]
-    sa = [math.sin(row.alpha) for row in r]
+    ca, sa = zip(*(exact_cos_sin(row.alpha) for row in r), strict=True)
     q2 = np.asarray(q2, dtype=float)
     q6 = np.asarray(q6, dtype=float)
     branch = np.asarray(branch)
@@ -230,7 +229,7 @@ def evaluate(
     e3 = np.where(branch % 2 == 0, 1.0, -1.0)
     th2, th6 = q2 + r[1].theta_offset, q6 + r[5].theta_offset
     tan2, tan6 = np.tan(th2 / 2), np.tan(th6 / 2)
-    c2, s2, c6, s6 = np.cos(th2), np.sin(th2), np.cos(th6), np.sin(th6)
+    (c2, s2), (c6, s6) = cos_sin(th2), cos_sin(th6)
     sh, wr = s.shoulder, s.wrist
     h13 = sh.before0 + sh.before_tan * tan2  # along axis 1 (z of F0) from the base origin
     s13 = sh.after0 + sh.after_tan * tan2  # along axis 3 (z of F2) from the origin of F2
@@ -298,24 +297,6 @@ def evaluate(
         thetas = np.stack([np.broadcast_to(x, shape) for x in (th1, th2, th3, th4, th5, th6, th7)], axis=-1)
         q = thetas - np.array([row.theta_offset for row in r])
         out["q"] = (q + np.pi) % (2 * np.pi) - np.pi
-    return out
-
-
-def chain(rows: tuple[DHRow, ...], q: np.ndarray) -> np.ndarray:
-    """DH frames F0..F7 (N, 8, 4, 4) of joint values ``q`` (N, 7): the seed's Eq. (1), vectorised."""
-    n = len(q)
-    out = np.empty((n, len(rows) + 1, 4, 4))
-    out[:, 0] = np.eye(4)
-    a = np.zeros((n, 4, 4))
-    a[:, 3, 3] = 1.0
-    for i, row in enumerate(rows):
-        th = q[:, i] + row.theta_offset
-        ct, st = np.cos(th), np.sin(th)
-        ca, sa = math.cos(row.alpha), math.sin(row.alpha)
-        a[:, 0, 0], a[:, 0, 1], a[:, 0, 2], a[:, 0, 3] = ct, -st * ca, st * sa, row.a * ct
-        a[:, 1, 0], a[:, 1, 1], a[:, 1, 2], a[:, 1, 3] = st, ct * ca, -ct * sa, row.a * st
-        a[:, 2, 1], a[:, 2, 2], a[:, 2, 3] = sa, ca, row.d
-        np.matmul(out[:, i], a, out=out[:, i + 1])
     return out
 
 

@@ -17,8 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from yumi_pin.arms.dh import dh_frames
 from yumi_pin.geometry import cross3
-from yumi_pin.inverse.reduction import Structure, Target, chain, evaluate, pose_errors, psi_of
+from yumi_pin.inverse.reduction import Structure, Target, evaluate, pose_errors, psi_of
 from yumi_pin.tolerances import IK_ROOT_TOL
 
 __all__ = ["Grid", "grid", "roots", "wrap"]
@@ -74,6 +75,19 @@ SLOPE_SAFETY = 1.5
 def wrap(x: np.ndarray) -> np.ndarray:
     """Angles wrapped to [-pi, pi)."""
     return (np.asarray(x) + np.pi) % (2 * np.pi) - np.pi
+
+
+def first_rows(keys: np.ndarray) -> np.ndarray:
+    """Indices (sorted by row, as ``np.unique(keys, axis=0, return_index=True)[1]``) of the first
+    occurrence of each distinct row of ``keys`` (N, k): a stable lexicographic sort of the columns,
+    which is many times faster than ``np.unique``'s sort of rows as records."""
+    if not len(keys):
+        return np.zeros(0, dtype=np.intp)
+    order = np.lexsort(keys.T[::-1])
+    ordered = keys[order]
+    new = np.ones(len(keys), dtype=bool)
+    new[1:] = np.any(ordered[1:] != ordered[:-1], axis=1)
+    return order[new]
 
 
 def _axis(lo: float, hi: float) -> np.ndarray:
@@ -220,7 +234,7 @@ def roots(g: Grid, pose: np.ndarray, psi_target: float) -> np.ndarray:
         lo6, hi6 = np.concatenate([lo6, lo6, m6, m6]), np.concatenate([m6, m6, hi6, hi6])
     start = np.concatenate(starts)
     # corners shared by neighbouring cells: one start each
-    _, first = np.unique(np.round(wrap(start) / START_MERGE), axis=0, return_index=True)
+    first = first_rows(np.round(wrap(start) / START_MERGE))
     return polish(g.structure, g.target, pose, psi_target, start[first], g.window)
 
 
@@ -240,7 +254,7 @@ def _psi_gradient(t: Target, h4: np.ndarray, sign: float | None = None) -> np.nd
 def residuals(s: Structure, t: Target, pose: np.ndarray, psi_target: float, q: np.ndarray):
     """The frames, the 7 residuals (position m, rotation rad, arm angle rad) and the 7x7 Jacobian.
     The seed's angle is followed with the sign of ``psi_target`` held (:func:`_seed_sign`)."""
-    f = chain(s.rows, q)
+    f = dh_frames(q, s.rows)
     h4 = f[:, s.elbow_axis - 1, :3, 2]
     sign = _seed_sign(t, psi_target)
     res = np.concatenate([pose_errors(f, pose), wrap(psi_target - psi_of(t, h4, sign))[:, None]], axis=1)
@@ -289,7 +303,7 @@ def polish(
             break
         q, res, jac, size = q[keep], res[keep], jac[keep], size[keep]
         if step_no in PRUNE and len(q):
-            _, first = np.unique(np.round(wrap(q) / PRUNE[step_no][1]), axis=0, return_index=True)
+            first = first_rows(np.round(wrap(q) / PRUNE[step_no][1]))
             q, res, jac, size = q[first], res[first], jac[first], size[first]
         if not len(q):
             break
@@ -309,6 +323,6 @@ def polish(
         q, prev = (q + step)[~bad], size[~bad]
     found = np.concatenate(done) if done else np.zeros((0, 7))
     if t.seed and len(found):  # roots of the held-sign angle with the other sign are not the seed's
-        h4 = chain(s.rows, found)[:, s.elbow_axis - 1, :3, 2]
+        h4 = dh_frames(found, s.rows)[:, s.elbow_axis - 1, :3, 2]
         found = found[np.abs(wrap(psi_target - psi_of(t, h4))) < ROOT_TOL]
     return found

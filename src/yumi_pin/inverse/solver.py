@@ -16,7 +16,7 @@ from yumi_pin.arms import Arm
 from yumi_pin.errors import ArmAngleError
 from yumi_pin.inverse.inputs import Prepared, Problem, joint_margin, representatives
 from yumi_pin.inverse.results import IKSolution
-from yumi_pin.inverse.search import roots, wrap
+from yumi_pin.inverse.search import first_rows, roots, wrap
 from yumi_pin.kinematics import State, arm_model
 from yumi_pin.redundancy import arm_angle
 from yumi_pin.resolution import resolved
@@ -35,7 +35,7 @@ def _unique(qs: np.ndarray) -> np.ndarray:
     if not len(qs):
         return qs.reshape(0, 7)
     # Newton's end points of one root agree to ~1e-14: most duplicates go at once
-    _, first = np.unique(np.round(wrap(qs) / IK_DUPLICATE_TOL), axis=0, return_index=True)
+    first = first_rows(np.round(wrap(qs) / IK_DUPLICATE_TOL))
     qs = qs[np.sort(first)]
     keep = np.zeros(len(qs), dtype=bool)
     for i in range(len(qs)):

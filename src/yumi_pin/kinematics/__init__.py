@@ -14,13 +14,19 @@ from yumi_pin.kinematics.jacobians import (
     singular_value_ratio,
     singular_values,
 )
-from yumi_pin.kinematics.joints import as_joint_vector, dh_frames, from_abb, to_abb, within_limits
+from yumi_pin.kinematics.joints import (
+    as_joint_vector,
+    dh_frames,  # noqa: F401 -- deprecated: frames
+    from_abb,
+    to_abb,
+    within_limits,
+)
 from yumi_pin.kinematics.model import (
     SRDF_PATH,
     URDF_PATH,
     arm_model,
     build_model,
-    load_model,
+    load_model,  # noqa: F401 -- deprecated: build_model
     load_models,
     urdf_path,
 )
@@ -36,7 +42,6 @@ __all__ = [
     "as_joint_vector",
     "as_state",
     "build_model",
-    "dh_frames",
     "dimensionless_jacobian",
     "fk",
     "frame_placement",
@@ -45,7 +50,6 @@ __all__ = [
     "jacobian",
     "joint_axes",
     "joint_placements",
-    "load_model",
     "load_models",
     "null_space",
     "screw_derivatives",

@@ -13,6 +13,7 @@ its vendor, such as the iiwa, it is the identity).
 
 from __future__ import annotations
 
+import warnings
 from typing import NamedTuple
 
 import numpy as np
@@ -27,7 +28,6 @@ __all__ = [
     "AbbJoints",
     "abb_axis_names",
     "as_joint_vector",
-    "dh_frames",
     "from_abb",
     "from_abb_order",
     "to_abb",
@@ -52,11 +52,14 @@ def within_limits(q: ArrayLike | State, tol: float = 0.0, *, arm: Arm | None = N
 
 
 def dh_frames(q: ArrayLike | State, *, arm: Arm | None = None) -> np.ndarray:
-    """The DH frames F0..Fn in the base frame, an (n + 1, 4, 4) array (the seed's Eq. 2).
-
-    A plain product of Eq. (3) matrices, independent of Pinocchio: the reference the model is
-    checked against.
-    """
+    """Deprecated: :func:`yumi_pin.kinematics.frames` (the DH frames F0..Fn; one pose or a stack).
+    The plain DH product, independent of Pinocchio, is :meth:`yumi_pin.Arm.dh_frames`."""
+    warnings.warn(
+        "yumi_pin.kinematics.dh_frames is yumi_pin.kinematics.frames now (one function for the DH "
+        "frames; Arm.dh_frames is the plain DH product)",
+        DeprecationWarning,
+        stacklevel=2,
+    )
     arm, q = arm_and_q(q, arm)
     return arm.dh_frames(q)
 

@@ -4,7 +4,8 @@ The model is the arm's URDF (:func:`yumi_pin.arms.urdf_string`) read by Pinocchi
 operational frame per DH frame, ``F0`` .. ``Fn`` (for YuMi: F0 = ``base_link``, F6 has its origin at
 the wrist centre point, F7 = ``tool0``). The base is fixed (no root joint).
 
-Who owns what: :func:`load_model` and :func:`build_model` return a new model for the caller to
+Who owns what: :func:`build_model` (the one builder: from the generated URDF, or from a URDF file)
+and :func:`load_models` (with the collision and visual geometry) return a new model for the caller to
 keep, change and pair with Data of their own. :func:`arm_model` returns the one model each arm
 shares with the package's functions: built once (under a lock) and never changed afterwards, so
 any number of threads may read it; every call that computes pairs it with a ``pinocchio.Data`` of
@@ -14,6 +15,7 @@ its own. Nothing in the package keeps a Data between calls.
 from __future__ import annotations
 
 import threading
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import TypeVar
@@ -79,26 +81,32 @@ def _add_dh_frames(model: pin.Model, arm: Arm) -> None:
         model.addFrame(pin.Frame(f"F{i}", joint, body, pin.SE3(arm.tails[i - 1]), pin.FrameType.OP_FRAME))
 
 
-def build_model(arm: Arm | None = None) -> pin.Model:
-    """A new Pinocchio model of ``arm`` (default YuMi) from its generated URDF, with F0..Fn added."""
+def build_model(arm: Arm | None = None, *, urdf: str | Path | None = None) -> pin.Model:
+    """A new Pinocchio model of ``arm`` (default YuMi), with the DH frames F0..Fn added: from the
+    arm's generated URDF (:func:`yumi_pin.arms.urdf_string`, the same text as its committed file),
+    or from the URDF file ``urdf``, whose link names must be the arm's (``base_link``,
+    ``link_1`` ..). A path that is no readable file (missing, a folder ...) is an
+    :class:`yumi_pin.InputError` saying so (:func:`yumi_pin.files.input_file`), before Pinocchio
+    reads it."""
     arm = resolve(arm)
-    model = pin.buildModelFromXML(urdf_string(arm))
+    if urdf is None:
+        model = pin.buildModelFromXML(urdf_string(arm))
+    else:
+        model = pin.buildModelFromUrdf(str(input_file(urdf, "URDF")))
     _add_dh_frames(model, arm)
     return model
 
 
 def load_model(path: str | Path | None = None, arm: Arm | None = None) -> pin.Model:
-    """A new Pinocchio model from the URDF file ``path`` (default: the arm's committed file, or its
-    generated URDF), with the arm's DH frames F0..Fn added. The file's link names must be the
-    arm's (``base_link``, ``link_1`` ..). A path that is no readable file (missing, a folder ...)
-    is a ValueError saying so (:func:`yumi_pin.files.input_file`), before Pinocchio reads it."""
+    """Deprecated: ``build_model(arm, urdf=path)`` (the arm's committed file when ``path`` is None)."""
+    warnings.warn(
+        "yumi_pin.kinematics.load_model is yumi_pin.kinematics.build_model(arm, urdf=path) now "
+        "(one way to build a model)",
+        DeprecationWarning,
+        stacklevel=2,
+    )
     arm = resolve(arm)
-    path = path if path is not None else urdf_path(arm)
-    if path is None:
-        return build_model(arm)
-    model = pin.buildModelFromUrdf(str(input_file(path, "URDF")))
-    _add_dh_frames(model, arm)
-    return model
+    return build_model(arm, urdf=path if path is not None else urdf_path(arm))
 
 
 def load_models(
@@ -110,7 +118,7 @@ def load_models(
     """
     arm = resolve(arm)
     path = path if path is not None else urdf_path(arm)
-    model = load_model(path, arm)
+    model = build_model(arm, urdf=path)
     if path is None:
         text = urdf_string(arm)
         collision = pin.buildGeomFromUrdfString(model, text, pin.GeometryType.COLLISION)

@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from yumi_pin.arms import Arm, resolve
-from yumi_pin.arms.dh import exact_cos_sin
+from yumi_pin.arms.dh import dh_chain
 from yumi_pin.geometry import cross3
 from yumi_pin.immutable import read_only
 from yumi_pin.validation import joint_stack as validated_stack
@@ -64,29 +64,13 @@ class _Chain:
 
 
 def _chain(q: np.ndarray, arm: Arm) -> _Chain:
-    """The DH product (Eq. 2) over the whole stack: ``Rz(theta_i) Rx(alpha_i)`` of every joint at
-    once, then one batched matrix product per joint; joint frame i = F_(i-1) Tz(d_i) Rz(theta_i),
-    F_i = joint frame i Tx(a_i) Rx(alpha_i)."""
-    n_poses, n = q.shape
-    rows = arm.dh
-    ca, sa = np.array([exact_cos_sin(r.alpha) for r in rows]).T
-    theta = q + np.array([r.theta_offset for r in rows])
-    ct, st = np.cos(theta), np.sin(theta)
-    t = np.zeros((n_poses, n, 3, 3))  # Rz(theta) Rx(alpha)
-    t[..., 0, 0], t[..., 0, 1], t[..., 0, 2] = ct, -st * ca, st * sa
-    t[..., 1, 0], t[..., 1, 1], t[..., 1, 2] = st, ct * ca, -ct * sa
-    t[..., 2, 1], t[..., 2, 2] = sa, ca
-    rot = np.empty((n_poses, n + 1, 3, 3))
-    rot[:, 0] = np.eye(3)
-    for i in range(n):
-        rot[:, i + 1] = rot[:, i] @ t[:, i]
-    z, x = rot[:, :-1, :, 2], rot[:, 1:, :, 0]  # joint axis i (z of F(i-1)); x of F_i
-    d, a = np.array([r.d for r in rows])[:, None], np.array([r.a for r in rows])[:, None]
-    pos = np.zeros((n_poses, n + 1, 3))
-    pos[:, 1:] = np.cumsum(d * z + a * x, axis=1)
-    jrot = np.empty((n_poses, n, 3, 3))
+    """The DH product (Eq. 2) over the whole stack (:func:`yumi_pin.arms.dh.dh_chain`, the one
+    chain), with the joint frames: joint frame i = F_(i-1) Tz(d_i) Rz(theta_i), whose x is F_i's."""
+    c = dh_chain(q, arm.dh)
+    z, x = c.rot[:, :-1, :, 2], c.rot[:, 1:, :, 0]  # joint axis i (z of F(i-1)); x of F_i
+    jrot = np.empty((*x.shape, 3))
     jrot[..., 0], jrot[..., 1], jrot[..., 2] = x, cross3(z, x), z
-    return _Chain(rot, pos, jrot, pos[:, :-1] + d * z)
+    return _Chain(c.rot, c.pos, jrot, c.joint_pos)
 
 
 def _homogeneous(rot: np.ndarray, pos: np.ndarray) -> np.ndarray:

@@ -1,5 +1,10 @@
 """The compiled screening kernel (numba, the ``fast`` extra): the measure and flag of
-:mod:`yumi_pin.singularities.kernels`, pose by pose, a thread per core.
+:mod:`yumi_pin.singularities.kernels`, a thread per core.
+
+The screws come from the package's one DH chain, :func:`yumi_pin.arms.dh.frame_step`, compiled as it
+is and run across a sub-block of :data:`SUB` poses at once (the numpy kernel runs the same function
+over its whole chunk: the two have the same screws, to the last bit); the rest of the test runs pose
+by pose.
 
 Module-level functions that take all their data as arguments, so numba's disk cache
 (``cache=True``) serves every later process: the first process compiles (about 5 s) and saves,
@@ -13,44 +18,51 @@ import math
 import numba
 import numpy as np
 
-__all__ = ["run"]
+from yumi_pin.arms.dh import exact_cos_sin, frame_step
+
+__all__ = ["SUB", "run", "screws"]
+
+
+#: The DH chain's step (:func:`yumi_pin.arms.dh.frame_step`) and exact cos/sin, compiled as they are:
+#: the one chain, run across the poses of a sub-block (arrays (B, 3)), so the loops vectorise.
+_step = numba.njit(cache=True, error_model="numpy")(frame_step)
+_cos_sin = numba.njit(cache=True, error_model="numpy")(exact_cos_sin)
+#: Poses whose screws are computed together.
+SUB: int = 256
 
 
 @numba.njit(cache=True, error_model="numpy")
-def pose(q, dh, point, length, eps, m2, lip_global, t, allow, out, exact_only, sc, g, low, rec, inv, br, c):
-    """One pose: fills out[0] (sigma_lb) and out[1] (L_ub), returns the flag (scratch arrays given)."""
-    n = q.shape[0]
-    rx0, rx1, rx2 = 1.0, 0.0, 0.0
-    ry0, ry1, ry2 = 0.0, 1.0, 0.0
-    rz0, rz1, rz2 = 0.0, 0.0, 1.0
-    o0, o1, o2 = 0.0, 0.0, 0.0
-    inv_length = 1.0 / length
+def screws(q, lo, hi, dh, point, length, sc):
+    """S~ (q1 taken as 0) of the poses ``lo``..``hi`` of ``q`` into ``sc`` ((hi - lo, n, 6), one screw a
+    row: angular, then linear about ``point`` divided by ``length``), as the numpy kernel has them.
+    The frames are (3, B) arrays here, a row per component, so each step's loops run along the poses."""
+    m, n = hi - lo, q.shape[1]
+    ct, st = np.empty(m), np.empty(m)
+    axes = np.zeros((3, 3, m))  # the axes of F0, a row per component
+    for k in range(3):
+        axes[k, k] = 1.0
+    x, y, z, o = axes[0], axes[1], axes[2], np.zeros((3, m))
     for i in range(n):
-        d, a, ca, sa = dh[i, 1], dh[i, 2], dh[i, 3], dh[i, 4]
-        j0, j1, j2 = o0 + d * rz0, o1 + d * rz1, o2 + d * rz2  # the origin of joint frame i
-        r0 = (j0 - point[0]) * inv_length
-        r1 = (j1 - point[1]) * inv_length
-        r2 = (j2 - point[2]) * inv_length
-        sc[i, 0], sc[i, 1], sc[i, 2] = rz0, rz1, rz2
-        sc[i, 3] = r1 * rz2 - r2 * rz1
-        sc[i, 4] = r2 * rz0 - r0 * rz2
-        sc[i, 5] = r0 * rz1 - r1 * rz0
-        if i == n - 1:  # the last joint turns no screw: its frame is not needed
-            break
-        theta = dh[i, 0] + (0.0 if i == 0 else q[i])
-        ct, st = math.cos(theta), math.sin(theta)
-        x0, x1, x2 = rx0 * ct + ry0 * st, rx1 * ct + ry1 * st, rx2 * ct + ry2 * st
-        y0, y1, y2 = ry0 * ct - rx0 * st, ry1 * ct - rx1 * st, ry2 * ct - rx2 * st
-        o0, o1, o2 = j0 + a * x0, j1 + a * x1, j2 + a * x2
-        rx0, rx1, rx2 = x0, x1, x2
-        ry0, ry1, ry2, rz0, rz1, rz2 = (
-            y0 * ca + rz0 * sa,
-            y1 * ca + rz1 * sa,
-            y2 * ca + rz2 * sa,
-            rz0 * ca - y0 * sa,
-            rz1 * ca - y1 * sa,
-            rz2 * ca - y2 * sa,
-        )
+        for p in range(m):
+            ct[p], st[p] = _cos_sin(dh[i, 0] + (0.0 if i == 0 else q[lo + p, i]))
+        w = z  # joint axis i: the z of F_(i-1)
+        x, y, z, o, j = _step(x, y, z, o, ct, st, dh[i, 1], dh[i, 2], dh[i, 3], dh[i, 4])
+        for p in range(m):
+            r0 = (j[0, p] - point[0]) / length
+            r1 = (j[1, p] - point[1]) / length
+            r2 = (j[2, p] - point[2]) / length
+            w0, w1, w2 = w[0, p], w[1, p], w[2, p]
+            sc[p, i, 0], sc[p, i, 1], sc[p, i, 2] = w0, w1, w2
+            sc[p, i, 3] = r1 * w2 - r2 * w1
+            sc[p, i, 4] = r2 * w0 - r0 * w2
+            sc[p, i, 5] = r0 * w1 - r1 * w0
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _inverse_cholesky(sc, g, low, rec, inv):
+    """G = S~^T S~ (6 x 6) of the screws ``sc`` (n, 6), its Cholesky factor L and L^-1 into ``low``
+    and ``inv`` (``rec``: 1 / L_jj); returns (every pivot positive, tr G)."""
+    n = sc.shape[0]
     trace = 0.0
     for a_ in range(6):
         for b_ in range(a_ + 1):
@@ -86,22 +98,14 @@ def pose(q, dh, point, length, eps, m2, lip_global, t, allow, out, exact_only, s
             inv[i, j] = -acc * rec[i]
         for j in range(i + 1, 6):
             inv[i, j] = 0.0
-    slack = allow * trace
-    cheap_sigma = 0.0
-    if not exact_only:
-        acc = 0.0
-        for i in range(6):
-            for j in range(i + 1):
-                acc += inv[i, j] * inv[i, j]
-        cheap_sigma = 1.0 / math.sqrt(acc) if ok else 0.0
-        # first with the arm's global Lipschitz bound (no brackets needed): it clears only poses
-        # the per-pose one clears too, since sqrt(tr C) <= lip_global
-        cheap_t = eps + t * lip_global + 0.5 * t * t * m2
-        if cheap_sigma * cheap_sigma > cheap_t * cheap_t + slack:
-            out[0] = cheap_sigma
-            out[1] = lip_global
-            return False
-    m = n - 2
+    return ok, trace
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _brackets(sc, br):
+    """``[S_k, S_i]`` of the moving joints k and i > k into ``br`` ((n - 2, n, 6)); returns tr C, the
+    sum of their squared norms."""
+    n = sc.shape[0]
     tr = 0.0  # tr C: the squared norms of the brackets
     for k in range(1, n - 1):
         w0, w1, w2 = sc[k, 0], sc[k, 1], sc[k, 2]
@@ -118,12 +122,13 @@ def pose(q, dh, point, length, eps, m2, lip_global, t, allow, out, exact_only, s
             br[k - 1, i, 0], br[k - 1, i, 1], br[k - 1, i, 2] = e0, e1, e2
             br[k - 1, i, 3], br[k - 1, i, 4], br[k - 1, i, 5] = e3, e4, e5
             tr += e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3 + e4 * e4 + e5 * e5
-    if not exact_only:
-        cheap_t = eps + t * math.sqrt(tr) + 0.5 * t * t * m2
-        if cheap_sigma * cheap_sigma > cheap_t * cheap_t + slack:
-            out[0] = cheap_sigma
-            out[1] = math.sqrt(tr)
-            return False
+    return tr
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _exact(inv, ok, br, c):
+    """The exact measures: sigma_lb (from tr (L^-T L^-1)^8) and L_ub (from tr C^8)."""
+    m, n = br.shape[0], br.shape[1]
     h = inv.T @ inv
     h2 = h @ h
     h4 = h2 @ h2
@@ -147,6 +152,37 @@ def pose(q, dh, point, length, eps, m2, lip_global, t, allow, out, exact_only, s
         for l_ in range(m):
             acc += c4[k, l_] * c4[k, l_]
     lip = acc ** (1.0 / 16.0)
+    return sigma, lip
+
+
+@numba.njit(cache=True, error_model="numpy")
+def pose(sc, eps, m2, lip_global, t, allow, out, exact_only, g, low, rec, inv, br, c):
+    """One pose from its screws ``sc`` (n, 6): fills out[0] (sigma_lb) and out[1] (L_ub), returns the
+    flag (scratch arrays given). The cheap tests first: sigma from tr G^-1, with the arm's global
+    Lipschitz bound (no brackets needed: it clears only poses the per-pose one clears too, since
+    sqrt(tr C) <= lip_global), then with sqrt(tr C); the exact measures only where both flag."""
+    ok, trace = _inverse_cholesky(sc, g, low, rec, inv)
+    slack = allow * trace
+    cheap_sigma = 0.0
+    if not exact_only:
+        acc = 0.0
+        for i in range(6):
+            for j in range(i + 1):
+                acc += inv[i, j] * inv[i, j]
+        cheap_sigma = 1.0 / math.sqrt(acc) if ok else 0.0
+        cheap_t = eps + t * lip_global + 0.5 * t * t * m2
+        if cheap_sigma * cheap_sigma > cheap_t * cheap_t + slack:
+            out[0] = cheap_sigma
+            out[1] = lip_global
+            return False
+    tr = _brackets(sc, br)
+    if not exact_only:
+        cheap_t = eps + t * math.sqrt(tr) + 0.5 * t * t * m2
+        if cheap_sigma * cheap_sigma > cheap_t * cheap_t + slack:
+            out[0] = cheap_sigma
+            out[1] = math.sqrt(tr)
+            return False
+    sigma, lip = _exact(inv, ok, br, c)
     out[0] = sigma
     out[1] = lip
     thr = eps + t * lip + 0.5 * t * t * m2
@@ -156,7 +192,7 @@ def pose(q, dh, point, length, eps, m2, lip_global, t, allow, out, exact_only, s
 @numba.njit(cache=True, error_model="numpy")
 def block(q, lo, hi, dh, point, length, eps, m2, lip_global, t, allow, exact_only, flags, sig, lip):
     n = q.shape[1]
-    sc = np.empty((n, 6))
+    scb = np.empty((SUB, n, 6))
     g = np.empty((6, 6))
     low = np.zeros((6, 6))
     rec = np.empty(6)
@@ -164,29 +200,15 @@ def block(q, lo, hi, dh, point, length, eps, m2, lip_global, t, allow, exact_onl
     br = np.zeros((n - 2, n, 6))
     c = np.empty((n - 2, n - 2))
     out = np.empty(2)
-    for p in range(lo, hi):
-        flags[p] = pose(
-            q[p],
-            dh,
-            point,
-            length,
-            eps,
-            m2,
-            lip_global,
-            t,
-            allow,
-            out,
-            exact_only,
-            sc,
-            g,
-            low,
-            rec,
-            inv,
-            br,
-            c,
-        )
-        sig[p] = out[0]
-        lip[p] = out[1]
+    for start in range(lo, hi, SUB):
+        end = min(hi, start + SUB)
+        screws(q, start, end, dh, point, length, scb)
+        for p in range(start, end):
+            flags[p] = pose(
+                scb[p - start], eps, m2, lip_global, t, allow, out, exact_only, g, low, rec, inv, br, c
+            )
+            sig[p] = out[0]
+            lip[p] = out[1]
 
 
 @numba.njit(parallel=True, cache=True, error_model="numpy")

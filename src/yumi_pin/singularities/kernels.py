@@ -24,10 +24,13 @@ one (:func:`numba_flags`) that computes the same quantities in the same order po
 
 from __future__ import annotations
 
+import importlib
 import math
+import sys
 
 import numpy as np
 
+from yumi_pin.arms.dh import cos_sin, frame_step
 from yumi_pin.geometry import cross3
 from yumi_pin.singularities.bounds import ScreenBound
 from yumi_pin.tolerances import DISTANCE_FLOOR, ROUNDING_ALLOWANCE, SVD_ALLOWANCE
@@ -44,28 +47,21 @@ __all__ = [
 
 
 def _screws(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, np.ndarray]:
-    """Angular (N, n, 3) and dimensionless linear (N, n, 3) parts of S~ (q1 taken as 0)."""
+    """Angular (N, n, 3) and dimensionless linear (N, n, 3) parts of S~ (q1 taken as 0): the DH
+    chain's :func:`yumi_pin.arms.dh.frame_step`, with moments about the bound's point."""
     n_poses, n = q.shape
-    rx = np.zeros((n_poses, 3))
-    ry = np.zeros((n_poses, 3))
-    rz = np.zeros((n_poses, 3))
-    rx[:, 0] = ry[:, 1] = rz[:, 2] = 1.0
-    o = np.zeros((n_poses, 3))
+    theta = q + b.dh[:, 0]
+    theta[:, 0] = b.dh[0, 0]  # q1 = 0: the measure does not depend on it
+    ct, st = cos_sin(theta)
+    eye = np.broadcast_to(np.eye(3), (n_poses, 3, 3))
+    x, y, z, o = eye[:, 0], eye[:, 1], eye[:, 2], np.zeros((n_poses, 3))
     w = np.empty((n_poses, n, 3))
     v = np.empty((n_poses, n, 3))
     for i in range(n):
-        off, d, a, ca, sa = b.dh[i]
-        theta = off + (0.0 if i == 0 else q[:, i])
-        ct, st = np.cos(theta), np.sin(theta)
-        ct, st = np.broadcast_to(ct, (n_poses,))[:, None], np.broadcast_to(st, (n_poses,))[:, None]
-        x = rx * ct + ry * st
-        y = ry * ct - rx * st
-        jp = o + d * rz
-        w[:, i] = rz
-        r = (jp - b.point) / b.length
-        v[:, i] = cross3(r, rz)
-        o = jp + a * x
-        rx, ry, rz = x, y * ca + rz * sa, rz * ca - y * sa
+        _, d, a, ca, sa = b.dh[i]
+        w[:, i] = z  # joint axis i: the z of F_(i-1)
+        x, y, z, o, j = frame_step(x, y, z, o, ct[:, i, None], st[:, i, None], d, a, ca, sa)
+        v[:, i] = cross3((j - b.point) / b.length, w[:, i])
     return w, v
 
 
@@ -234,11 +230,28 @@ def have_numba() -> bool:
     return True
 
 
-def _compiled_run():
-    """The compiled kernel's entry point (:func:`yumi_pin.singularities.compiled.run`)."""
+def compiled_loaded() -> bool:
+    """Whether this process has loaded the compiled kernel already (an earlier call compiled it or
+    read it from numba's disk cache), so that a call costs no load."""
+    compiled = sys.modules.get("yumi_pin.singularities.compiled")
+    return compiled is not None and bool(compiled.run.signatures)
+
+
+def _compiled_run(*args):
+    """The compiled kernel (:func:`yumi_pin.singularities.compiled.run`) called with ``args``.
+
+    A first compile interrupted (Ctrl-C in a notebook, a timeout) can leave numba's dispatchers of
+    the kernel's functions half built, so that every later call raises ``RuntimeError: no compiled
+    object yet``; the module is then loaded afresh (new dispatchers, the half-built ones dropped)
+    and the call compiles again."""
     from yumi_pin.singularities import compiled  # numba is optional: imported only for the numba engine
 
-    return compiled.run
+    try:
+        return compiled.run(*args)
+    except RuntimeError as exc:
+        if "no compiled object yet" not in str(exc):
+            raise
+        return importlib.reload(compiled).run(*args)
 
 
 def numba_flags(q: np.ndarray, b: ScreenBound, tol: float, refine: bool = True) -> np.ndarray:
@@ -246,8 +259,9 @@ def numba_flags(q: np.ndarray, b: ScreenBound, tol: float, refine: bool = True) 
     ImportError without numba."""
     q = np.ascontiguousarray(q, dtype=float)
     t = tol + DISTANCE_FLOOR
-    run = _compiled_run()
-    flags = run(q, b.dh, b.point, b.length, b.eps, b.m2, b.lip_global, t, ROUNDING_ALLOWANCE, False)[0]
+    flags = _compiled_run(
+        q, b.dh, b.point, b.length, b.eps, b.m2, b.lip_global, t, ROUNDING_ALLOWANCE, False
+    )[0]
     if refine:
         idx = np.flatnonzero(flags)
         flags[idx] = numpy_refine(q[idx], b, tol)
@@ -257,5 +271,5 @@ def numba_flags(q: np.ndarray, b: ScreenBound, tol: float, refine: bool = True) 
 def numba_measures(q: np.ndarray, b: ScreenBound) -> tuple[np.ndarray, np.ndarray]:
     """:func:`numpy_measures`, compiled."""
     q = np.ascontiguousarray(q, dtype=float)
-    _, sig, lip = _compiled_run()(q, b.dh, b.point, b.length, b.eps, b.m2, b.lip_global, 0.0, 0.0, True)
+    _, sig, lip = _compiled_run(q, b.dh, b.point, b.length, b.eps, b.m2, b.lip_global, 0.0, 0.0, True)
     return sig, lip

@@ -69,53 +69,24 @@ def pose_scene(
     ``"seed"``). ``intro`` paragraphs come first in the caption. ``arm``: default YuMi, or the state's.
     """
     state = as_state(q, arm)
-    q = state.q
     c = classify(state, tol=tol, tol_deg=tol_deg)
     shown_state = state.at(c.nearest) if c.singular else state
-    shown = shown_state.q
     lines = shown_state.joint_axes
-    through = [p for rel in c.relations for p in rel.points.values()] if c.singular else []
-    if c.singular:
-        for rel in c.relations:
-            for ln in rel.lines.values():
-                through += [p for p in (meeting_point(ln, lines[i - 1]) for i in rel.axes) if p is not None]
     highlight = sorted({i for rel in c.relations for i in rel.axes}) if c.singular else []
-    items = list(axis_items(shown_state, highlight, through))
+    items = list(axis_items(shown_state, highlight, _through(c, lines)))
     legend = [(f"joint axes L1..L{len(lines)}", COLORS["axis"])] if len(highlight) < len(lines) else []
     caption = list(intro)
     if c.singular:
         items += relation_items(c.relations, lines)
         near = shown_state.frames[state.arm.wcp if state.arm.wcp is not None else -1][:3, 3]
         items += wrench_items(c.lost_motion, near)
-        legend.insert(0, ("axes of the conditions", COLORS["highlight"]))
-        for group in relation_groups(c.relations):  # a linear complex draws nothing of its own
-            legend.append((_group_text([c.relations[k - 1] for k in group]), relation_color(group[0])))
-        if c.lost_motion:
-            legend.append(("lost motion: wrench axes", COLORS["wrench"]))
-        where = (
-            ", ".join(c.cases)
-            if c.listed
-            else (
-                "none of the seed's cases (unlisted)"
-                if c.listed is False
-                else "no case catalogue for this arm"
-            )
-        )
-        caption.append(
-            f"Singular, rank {c.rank}: {where}. Drawn at the exactly singular pose classified, "
-            f"{c.distance_deg:.3f} deg (joint-space norm) from the joints given: q = {fmt_q(shown)}."
-        )
-        caption.append("Conditions: " + "; ".join(c.conditions) + ".")
-        pitches = ", ".join(
-            "pure moment" if w.axis is None else f"pitch {fmt_mm(w.pitch)} mm" for w in c.lost_motion
-        )
-        caption.append(
-            f"Lost motion: {len(c.lost_motion)} wrench(es) that no joint motion works against ({pitches})."
-        )
+        legend = [("axes of the conditions", COLORS["highlight"]), *legend, *_condition_legend(c)]
+        caption += _singular_caption(c, shown_state.q)
     else:
         near = f"; nearest singular pose found {c.distance_deg:.2f} deg away" if c.distance_deg else ""
         caption.append(
-            f"Regular (rank 6): singular-value ratio {singular_value_ratio(state):.1e}{near}. q = {fmt_q(q)}."
+            f"Regular (rank 6): singular-value ratio {singular_value_ratio(state):.1e}{near}. "
+            f"q = {fmt_q(state.q)}."
         )
     renumbered = [j for j in state.arm.joints if j.vendor_axis != j.number]
     if renumbered and legend:  # say once what the labels' brackets are: "L3 (axis 7)" on YuMi
@@ -127,31 +98,77 @@ def pose_scene(
     conventions = tuple(conventions)
     if conventions:
         items += arm_angle_items(shown_state, conventions, reference)
-        legend.append(("reference plane (S, W, e_r) and its normal", COLORS["reference"]))
-        for conv in conventions:
-            if conv == "abb":
-                legend.append(("ABB's arm plane: through SW, normal to h4 projected", COLORS["arm plane"]))
-                legend.append(("psi (ABB), from x to h4 projected, about SW", COLORS["abb"]))
-            else:
-                legend.append(
-                    ("the seed's arm plane (normal h4) and phi (Eq. 14), from n to h4", COLORS["seed"])
-                )
+        legend += _convention_legend(conventions)
     items += frame_items(shown_state)
     items += floor_items(state.arm)
     legend.append(
         (f"base and {state.arm.tool_link} frames: x, y, z", (COLORS["x"], COLORS["y"], COLORS["z"]))
     )
     legend.append((f"floor: z = 0 of the base frame, lines {FLOOR_SPACING:g} m apart", COLORS["floor"]))
-    heading = title or (
-        f"yumi-pin: {', '.join(c.cases)}"
-        if c.listed
-        else (
-            "yumi-pin: a pose of the single-arm YuMi"
-            if state.arm.name == "yumi"
-            else f"yumi-pin: {state.arm.title}"
-        )
+    heading = title or _heading(c, state.arm)
+    return Scene(
+        shown_state.q, heading, tuple(caption), tuple(items), _drawn(legend, items), c, arm=state.arm
     )
-    return Scene(shown, heading, tuple(caption), tuple(items), _drawn(legend, items), c, arm=state.arm)
+
+
+def _through(c, lines) -> list:
+    """The points the highlighted axes are drawn through: the relations' points, and where their
+    lines meet the axes (none for a regular pose)."""
+    if not c.singular:
+        return []
+    through = [p for rel in c.relations for p in rel.points.values()]
+    for rel in c.relations:
+        for ln in rel.lines.values():
+            through += [p for p in (meeting_point(ln, lines[i - 1]) for i in rel.axes) if p is not None]
+    return through
+
+
+def _condition_legend(c) -> list:
+    """The legend rows of a singular pose's relations and lost motion."""
+    legend = []
+    for group in relation_groups(c.relations):  # a linear complex draws nothing of its own
+        legend.append((_group_text([c.relations[k - 1] for k in group]), relation_color(group[0])))
+    if c.lost_motion:
+        legend.append(("lost motion: wrench axes", COLORS["wrench"]))
+    return legend
+
+
+def _singular_caption(c, shown: np.ndarray) -> list[str]:
+    """The caption of a singular pose drawn at ``shown`` (rad): its cases, conditions, lost motion."""
+    if c.listed:
+        where = ", ".join(c.cases)
+    elif c.listed is False:
+        where = "none of the seed's cases (unlisted)"
+    else:
+        where = "no case catalogue for this arm"
+    pitches = ", ".join(
+        "pure moment" if w.axis is None else f"pitch {fmt_mm(w.pitch)} mm" for w in c.lost_motion
+    )
+    return [
+        f"Singular, rank {c.rank}: {where}. Drawn at the exactly singular pose classified, "
+        f"{c.distance_deg:.3f} deg (joint-space norm) from the joints given: q = {fmt_q(shown)}.",
+        "Conditions: " + "; ".join(c.conditions) + ".",
+        f"Lost motion: {len(c.lost_motion)} wrench(es) that no joint motion works against ({pitches}).",
+    ]
+
+
+def _convention_legend(conventions: tuple[str, ...]) -> list:
+    """The legend rows of the seed's Fig. 3 drawn for ``conventions``."""
+    legend = [("reference plane (S, W, e_r) and its normal", COLORS["reference"])]
+    for conv in conventions:
+        if conv == "abb":
+            legend.append(("ABB's arm plane: through SW, normal to h4 projected", COLORS["arm plane"]))
+            legend.append(("psi (ABB), from x to h4 projected, about SW", COLORS["abb"]))
+        else:
+            legend.append(("the seed's arm plane (normal h4) and phi (Eq. 14), from n to h4", COLORS["seed"]))
+    return legend
+
+
+def _heading(c, arm: Arm) -> str:
+    """The default heading: the cases of a listed pose, else the arm."""
+    if c.listed:
+        return f"yumi-pin: {', '.join(c.cases)}"
+    return "yumi-pin: a pose of the single-arm YuMi" if arm.name == "yumi" else f"yumi-pin: {arm.title}"
 
 
 def _group_text(group: list[LineRelation]) -> str:

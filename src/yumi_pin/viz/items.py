@@ -219,7 +219,6 @@ def arm_angle_items(
     g = arm_angle_geometry(state, reference)
     s, w, e = g.shoulder, g.wcp, g.e_sw
     length = float(np.linalg.norm(w - s))
-    mid = 0.5 * (s + w)
     n = g.normal
     if n is None:
         reason = "the line from the shoulder to the WCP is parallel to the reference direction"
@@ -250,56 +249,59 @@ def arm_angle_items(
             opacity=0.2,
         ),
     ]
-    radius = 0.3 * length  # the arcs, inside the planes drawn
     for c in conventions:
         angle = arm_angle(state, c, reference)
-        if c == "abb":
-            h4p = unit(g.h4 - (g.h4 @ e) * e)
-            in_arm = np.cross(e, h4p)
-            corners = [s + a * length * e + b * in_arm for a, b in strip]
-            out.append(
-                Item(
-                    "arm_angle/abb/arm_plane", "polygon", np.array(corners), COLORS["arm plane"], opacity=0.2
-                )
-            )
-            out.append(
-                segment_item("arm_angle/abb/x", mid, mid + radius * 1.3 * n, COLORS["reference"], 0.002)
-            )
-            out.append(segment_item("arm_angle/abb/h4", mid, mid + radius * 1.3 * h4p, COLORS["abb"], 0.002))
-            out.append(arc_item("arm_angle/abb/angle", mid, n, e, angle, radius, COLORS["abb"]))
-            text = f"psi = {math.degrees(angle):+.2f} deg (ABB)"
-            half = math.cos(angle / 2) * n + math.sin(angle / 2) * np.cross(e, n)
-            out.append(
-                label_item("arm_angle/abb/angle_label", mid + radius * 1.25 * half, text, COLORS["abb"])
-            )
-        else:
-            elbow = state.frames[state.arm.arm_angle.elbow_axis - 1][:3, 3]  # on the elbow axis (YuMi: 4)
-            along = unit(e - (e @ g.h4) * g.h4)
-            side = np.cross(g.h4, along)
-            corners = [
-                elbow + a * length * along + b * side
-                for a, b in ((-0.5, -0.2), (0.5, -0.2), (0.5, 0.2), (-0.5, 0.2))
-            ]
-            out.append(
-                Item("arm_angle/seed/arm_plane", "polygon", np.array(corners), COLORS["seed"], opacity=0.15)
-            )
-            magnitude = math.acos(max(-1.0, min(1.0, float(n @ g.h4))))
-            turn = np.cross(n, g.h4)
-            about = unit(turn) if np.linalg.norm(turn) > 1e-9 else e
-            out.append(
-                segment_item("arm_angle/seed/n", mid, mid + radius * 1.15 * n, COLORS["reference"], 0.002)
-            )
-            out.append(
-                segment_item("arm_angle/seed/h4", mid, mid + radius * 1.15 * g.h4, COLORS["seed"], 0.002)
-            )
-            out.append(
-                arc_item("arm_angle/seed/angle", mid, n, about, magnitude, 0.8 * radius, COLORS["seed"])
-            )
-            text = f"phi = {math.degrees(angle):+.2f} deg (seed)"
-            half = unit(n + g.h4) if float(n @ g.h4) > -0.99 else np.cross(about, n)
-            at = mid + radius * 1.25 * half - 0.06 * UP  # below psi's label: the two are often close
-            out.append(label_item("arm_angle/seed/angle_label", at, text, COLORS["seed"]))
+        out += (
+            _abb_angle_items(g, angle, length, strip)
+            if c == "abb"
+            else _seed_angle_items(state, g, angle, length)
+        )
     return tuple(out)
+
+
+def _abb_angle_items(g, angle: float, length: float, strip: list) -> list[Item]:
+    """ABB's arm plane (through SW, normal h4 projected normal to SW) and psi, an arc at the
+    midpoint M of SW turning the reference-plane normal x about SW onto it."""
+    s, e, n = g.shoulder, g.e_sw, g.normal
+    mid, radius = 0.5 * (g.shoulder + g.wcp), 0.3 * length  # the arcs, inside the planes drawn
+    h4p = unit(g.h4 - (g.h4 @ e) * e)
+    in_arm = np.cross(e, h4p)
+    corners = [s + a * length * e + b * in_arm for a, b in strip]
+    half = math.cos(angle / 2) * n + math.sin(angle / 2) * np.cross(e, n)
+    text = f"psi = {math.degrees(angle):+.2f} deg (ABB)"
+    return [
+        Item("arm_angle/abb/arm_plane", "polygon", np.array(corners), COLORS["arm plane"], opacity=0.2),
+        segment_item("arm_angle/abb/x", mid, mid + radius * 1.3 * n, COLORS["reference"], 0.002),
+        segment_item("arm_angle/abb/h4", mid, mid + radius * 1.3 * h4p, COLORS["abb"], 0.002),
+        arc_item("arm_angle/abb/angle", mid, n, e, angle, radius, COLORS["abb"]),
+        label_item("arm_angle/abb/angle_label", mid + radius * 1.25 * half, text, COLORS["abb"]),
+    ]
+
+
+def _seed_angle_items(state: State, g, angle: float, length: float) -> list[Item]:
+    """The seed's arm plane (normal to h4, through the elbow) and phi (Eq. 14), an arc at M turning
+    the reference-plane normal n onto h4, by abs(phi)."""
+    e, n = g.e_sw, g.normal
+    mid, radius = 0.5 * (g.shoulder + g.wcp), 0.3 * length
+    elbow = state.frames[state.arm.arm_angle.elbow_axis - 1][:3, 3]  # on the elbow axis (YuMi: 4)
+    along = unit(e - (e @ g.h4) * g.h4)
+    side = np.cross(g.h4, along)
+    corners = [
+        elbow + a * length * along + b * side for a, b in ((-0.5, -0.2), (0.5, -0.2), (0.5, 0.2), (-0.5, 0.2))
+    ]
+    magnitude = math.acos(max(-1.0, min(1.0, float(n @ g.h4))))
+    turn = np.cross(n, g.h4)
+    about = unit(turn) if np.linalg.norm(turn) > 1e-9 else e
+    text = f"phi = {math.degrees(angle):+.2f} deg (seed)"
+    half = unit(n + g.h4) if float(n @ g.h4) > -0.99 else np.cross(about, n)
+    at = mid + radius * 1.25 * half - 0.06 * UP  # below psi's label: the two are often close
+    return [
+        Item("arm_angle/seed/arm_plane", "polygon", np.array(corners), COLORS["seed"], opacity=0.15),
+        segment_item("arm_angle/seed/n", mid, mid + radius * 1.15 * n, COLORS["reference"], 0.002),
+        segment_item("arm_angle/seed/h4", mid, mid + radius * 1.15 * g.h4, COLORS["seed"], 0.002),
+        arc_item("arm_angle/seed/angle", mid, n, about, magnitude, 0.8 * radius, COLORS["seed"]),
+        label_item("arm_angle/seed/angle_label", at, text, COLORS["seed"]),
+    ]
 
 
 def frame_items(q: ArrayLike | State, length: float = 0.12, *, arm: Arm | None = None) -> tuple[Item, ...]:
