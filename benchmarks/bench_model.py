@@ -57,7 +57,7 @@ def main() -> None:
         "a new pinocchio.Data (what a q-only call adds)": (lambda q: pin.Data(shared), raw_fk),
         "jacobian": (yumi_pin.jacobian, raw_jacobian),
         "jacobian, your own Data": (lambda q: yumi_pin.State(q, data=own).jacobian(), raw_jacobian),
-        "dh_frames (numpy, no Pinocchio)": (yumi_pin.kinematics.dh_frames, raw_fk),
+        "dh_frames (numpy, no Pinocchio)": (yumi_pin.YUMI.dh_frames, raw_fk),
         "seed_screws (closed form)": (yumi_pin.kinematics.seed_screws, raw_jacobian),
         "singular_value_ratio": (yumi_pin.kinematics.singular_value_ratio, raw_jacobian),
     }

@@ -904,7 +904,6 @@ def _oriented_null_space(n: np.ndarray) -> np.ndarray:
 INVARIANCE = {
     "fk": lambda q: yumi_pin.fk(q),
     "frames": lambda q: yumi_pin.kinematics.frames(q),
-    "dh_frames": lambda q: yumi_pin.kinematics.dh_frames(q),
     "joint_placements": lambda q: yumi_pin.kinematics.joint_placements(q),
     "frame_placement": lambda q: yumi_pin.kinematics.frame_placement(q, "F4"),
     "joint_axes": lambda q: yumi_pin.joint_axes(q),

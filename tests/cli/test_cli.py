@@ -412,9 +412,7 @@ def test_show_serves_the_scene_until_interrupted(tmp_path):
         with urllib.request.urlopen(url, timeout=10) as response:
             assert response.status == 200 and b"main.min.js" in response.read()
         proc.send_signal(signal.SIGINT)
-        # a hang detector (it stops in about 1 s): on a loaded machine, as while .ci/run runs the
-        # Prescott tests on the other core, stopping has taken more than 20 s
-        out, err = proc.communicate(timeout=90)
+        out, err = proc.communicate(timeout=20)
     finally:
         if proc.poll() is None:
             proc.kill()

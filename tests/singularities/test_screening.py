@@ -227,22 +227,11 @@ def test_the_refined_clearance_is_a_lower_bound_and_clears_what_screen_clears(ra
 
 
 def test_auto_takes_numpy_where_loading_the_compiled_kernel_would_cost_more():
-    """A small stack, or a stack a fresh process would spend longer loading numba for than the
-    numpy kernel takes, goes to numpy; once this process has the compiled kernel, most stacks use it."""
-    import subprocess
-    import sys
-
-    from yumi_pin.singularities.screening import COMPILED_MIN, LOADED_MIN, engine_of
+    """Below COMPILED_MIN poses a fresh process would spend longer loading numba than the numpy
+    kernel takes; the choice is the stack's size alone (a Dask worker chooses as this process)."""
+    from yumi_pin.singularities.screening import COMPILED_MIN, engine_of
 
     pytest.importorskip("numba")
-    assert LOADED_MIN < COMPILED_MIN
-    assert engine_of("auto", LOADED_MIN - 1) == "numpy" and engine_of("auto", COMPILED_MIN) == "numba"
-    fresh = (
-        "from yumi_pin.singularities.screening import LOADED_MIN, engine_of;"
-        "from yumi_pin.singularities.kernels import compiled_loaded;"
-        "print(compiled_loaded(), engine_of('auto', LOADED_MIN), engine_of('auto', None))"
-    )
-    done = subprocess.run([sys.executable, "-c", fresh], capture_output=True, text=True, check=True)
-    assert done.stdout.split() == ["False", "numpy", "numba"]
-    screen(np.zeros((2, 7)), engine="numba")
-    assert kernels.compiled_loaded() and engine_of("auto", LOADED_MIN) == "numba"
+    assert engine_of("auto", COMPILED_MIN - 1) == "numpy" and engine_of("auto", COMPILED_MIN) == "numba"
+    screen(np.zeros((2, 7)), engine="numba")  # loaded or not, the same choice
+    assert engine_of("auto", COMPILED_MIN - 1) == "numpy" and engine_of("auto", None) == "numba"

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import importlib
 import math
-import sys
 
 import numpy as np
 
@@ -228,13 +227,6 @@ def have_numba() -> bool:
     except ImportError:
         return False
     return True
-
-
-def compiled_loaded() -> bool:
-    """Whether this process has loaded the compiled kernel already (an earlier call compiled it or
-    read it from numba's disk cache), so that a call costs no load."""
-    compiled = sys.modules.get("yumi_pin.singularities.compiled")
-    return compiled is not None and bool(compiled.run.signatures)
 
 
 def _compiled_run(*args):

@@ -24,7 +24,6 @@ __all__ = [
     "CHUNK",
     "COMPILED_MIN",
     "ENGINES",
-    "LOADED_MIN",
     "REFINE_BELOW",
     "clearance",
     "engine_of",
@@ -37,13 +36,12 @@ __all__ = [
 CHUNK: int = 10_000
 #: ``"auto"`` (numba when installed and the stack is large, else numpy), ``"numba"``, ``"numpy"``.
 ENGINES: tuple[str, ...] = ("auto", "numba", "numpy")
-#: The fewest poses for which ``"auto"`` takes the compiled kernel in a process that has not loaded
-#: it: loading it (numba's import and its disk cache, about 1 s here; the first process ever also
-#: compiles, about 6 s) costs more than the numpy kernel (about 150,000 poses a second) saves on fewer.
+#: The fewest poses for which ``"auto"`` takes the compiled kernel: loading it (numba's import and
+#: its disk cache, about 1 s here; the first process ever also compiles, about 6 s) costs more than
+#: the numpy kernel (about 150,000 poses a second) saves on fewer. A function of the stack's size
+#: alone, not of what the process has loaded: the two kernels decide alike, but their clearances
+#: differ in the last bits, and a Dask worker must choose as this process does.
 COMPILED_MIN: int = 150_000
-#: The same, once the process has loaded it (:func:`yumi_pin.singularities.kernels.compiled_loaded`):
-#: from here it is the faster, threads and all.
-LOADED_MIN: int = 1_000
 
 
 #: :func:`clearance` also solves the second screening test (:mod:`yumi_pin.singularities.bounds`, item 5)
@@ -55,12 +53,11 @@ def engine_of(engine: str, poses: int | None = None) -> str:
     """The engine that ``engine`` means here for a stack of ``poses`` poses (None: a large one):
     ``"numba"`` or ``"numpy"``; ``ValueError`` for an unknown name, ``ImportError`` for ``"numba"``
     without numba. ``"auto"`` is numba when it is installed and the stack is large enough to pay for
-    loading it: ``poses >= COMPILED_MIN``, or ``poses >= LOADED_MIN`` once it is loaded."""
+    loading it, ``poses >= COMPILED_MIN``."""
     if engine not in ENGINES:
         raise InputError(f"unknown engine {engine!r}; use one of {', '.join(ENGINES)}")
     if engine == "auto":
-        least = LOADED_MIN if kernels.compiled_loaded() else COMPILED_MIN
-        large = poses is None or poses >= least
+        large = poses is None or poses >= COMPILED_MIN
         return "numba" if large and kernels.have_numba() else "numpy"
     if engine == "numba" and not kernels.have_numba():
         raise MissingExtraError("the numba engine", "numba", "fast")
