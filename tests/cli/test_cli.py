@@ -402,8 +402,14 @@ def test_show_serves_the_scene_until_interrupted(tmp_path):
     import urllib.request
 
     exe = Path(sys.executable).with_name("yumi-pin")
+    # Ctrl-C in a terminal: SIGINT at its default, whatever this process inherited (a job started in
+    # the background, as `nohup ... &`, has it ignored, and its children would never see the SIGINT)
     proc = subprocess.Popen(
-        [str(exe), "show", "A2b"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        [str(exe), "show", "A2b"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     try:
         line = proc.stdout.readline()
