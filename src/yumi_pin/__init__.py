@@ -23,6 +23,7 @@ except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0+unknown"
 
 from yumi_pin.arms import IIWA, YUMI, Arm
+from yumi_pin.arms.yumi import DIMENSIONS as _DIMENSIONS  # 0.1's top-level names, kept (__getattr__)
 from yumi_pin.batch import BatchClassification, PathReport, check_path, classify_batch, clearance, screen
 from yumi_pin.errors import (
     AlgorithmicSingularityError,
@@ -44,6 +45,7 @@ from yumi_pin.inverse import (
 from yumi_pin.kinematics import State, build_model, fk, jacobian, joint_axes
 from yumi_pin.kinematics.joints import within_limits
 from yumi_pin.redundancy import arm_angle, move_arm_angle, self_motion
+from yumi_pin.singularities import ALGORITHMIC_NAMES as _ALGORITHMIC_NAMES
 from yumi_pin.singularities import (
     Classification,
     algorithmic_singularities,
@@ -203,13 +205,9 @@ def __getattr__(name: str):
         )
         return getattr(importlib.import_module(MOVED[name]), name)
     if name == "DIMENSIONS":
-        from yumi_pin.arms.yumi import DIMENSIONS
-
-        return DIMENSIONS
+        return _DIMENSIONS
     if name in _YUMI_DATA:
         return _YUMI_DATA[name]()
     if name == "ALGORITHMIC_NAMES":
-        from yumi_pin.singularities import ALGORITHMIC_NAMES
-
-        return ALGORITHMIC_NAMES
+        return _ALGORITHMIC_NAMES
     raise AttributeError(f"module 'yumi_pin' has no attribute {name!r}")
